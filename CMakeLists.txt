@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(vomcts VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(VOMCTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VOMCTS_BUILD_RENDER "Build the OSMesa renderer" ON)
+
+# Warnings apply to our targets only (third-party headers are SYSTEM includes).
+add_library(vomcts_warnings INTERFACE)
+target_compile_options(vomcts_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(VOMCTS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_definitions(VOMCTS_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(core)
+add_subdirectory(planners)
+add_subdirectory(sim)
+if(VOMCTS_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+# sim: the Box2D world, obstacle behaviours, scenarios, the episode loop and record.
+# The only target that links Box2D.
+file(GLOB VOMCTS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sim STATIC ${VOMCTS_SIM_SOURCES})
+target_link_libraries(sim PUBLIC core nlohmann_json::nlohmann_json
+                      PRIVATE box2d::box2d yaml-cpp vomcts_warnings)

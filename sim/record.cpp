@@ -1,0 +1,305 @@
+#include "sim/record.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "sim/atomic_file.hpp"
+
+namespace vomcts {
+
+using nlohmann::json;
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::success: return "success";
+    case Outcome::collision: return "collision";
+    case Outcome::out_of_bounds: return "out_of_bounds";
+    case Outcome::timeout: return "timeout";
+  }
+  return "?";
+}
+
+std::optional<Outcome> outcome_from_string(const std::string& s) {
+  for (Outcome o : {Outcome::success, Outcome::collision, Outcome::out_of_bounds, Outcome::timeout})
+    if (s == to_string(o)) return o;
+  return std::nullopt;
+}
+
+std::uint64_t episode_hash(const EpisodeRecord& r) {
+  // Documented in docs/record.md: FNV-1a 64 over little-endian 8-byte words.
+  Fnv1a64 h;
+  auto add_state = [&h](std::int64_t step, const RobotPose& robot,
+                        const std::vector<ObstacleState>& obstacles) {
+    h.add_i64(step);
+    h.add_double(robot.position.x());
+    h.add_double(robot.position.y());
+    h.add_i64(static_cast<std::int64_t>(obstacles.size()));
+    for (const ObstacleState& o : obstacles) {
+      h.add_i64(o.id);
+      h.add_double(o.position.x());
+      h.add_double(o.position.y());
+    }
+  };
+  add_state(-1, r.initial_robot, r.initial_obstacles);
+  for (const StepRecord& s : r.steps) add_state(s.step, s.robot, s.obstacles);
+  return h.value();
+}
+
+std::string hash_hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+namespace {
+
+json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+
+Vec2 read_vec(const json& j, const char* field) {
+  VOMCTS_CHECK(j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number(), "record: ",
+               field, ": expected [x, y]");
+  return {j[0].get<double>(), j[1].get<double>()};
+}
+
+const char* kind_name(BodyKind k) { return k == BodyKind::obstacle ? "obstacle" : "wall"; }
+
+json contact_json(const ContactEvent& c) {
+  return {{"step", c.step},
+          {"substep", c.substep},
+          {"time", c.time},
+          {"body", kind_name(c.kind)},
+          {"body_id", c.body_id},
+          {"border_wall", c.border_wall},
+          {"point", vec(c.point)},
+          {"normal", vec(c.normal)},
+          {"closing_speed", c.closing_speed},
+          {"robot_share", c.robot_share},
+          {"obstacle_share", c.obstacle_share},
+          {"fault", c.robot_share >= c.obstacle_share ? "robot" : "obstacle"},
+          {"robot_moving", c.robot_moving},
+          {"missed_by_step_end", c.missed_by_step_end}};
+}
+
+ContactEvent contact_from(const json& j) {
+  ContactEvent c;
+  c.step = j.at("step").get<int>();
+  c.substep = j.at("substep").get<int>();
+  c.time = j.at("time").get<double>();
+  c.kind = j.at("body").get<std::string>() == "wall" ? BodyKind::wall : BodyKind::obstacle;
+  c.body_id = j.at("body_id").get<int>();
+  c.border_wall = j.at("border_wall").get<bool>();
+  c.point = read_vec(j.at("point"), "contact.point");
+  c.normal = read_vec(j.at("normal"), "contact.normal");
+  c.closing_speed = j.at("closing_speed").get<double>();
+  c.robot_share = j.at("robot_share").get<double>();
+  c.obstacle_share = j.at("obstacle_share").get<double>();
+  c.robot_moving = j.at("robot_moving").get<bool>();
+  c.missed_by_step_end = j.at("missed_by_step_end").get<bool>();
+  return c;
+}
+
+json obstacles_json(const std::vector<ObstacleState>& obs) {
+  json a = json::array();
+  for (const ObstacleState& o : obs)
+    a.push_back({{"id", o.id}, {"p", vec(o.position)}, {"r", o.radius}, {"vmax", o.max_speed}});
+  return a;
+}
+
+std::vector<ObstacleState> obstacles_from(const json& j) {
+  std::vector<ObstacleState> out;
+  for (const json& o : j)
+    out.push_back({o.at("id").get<int>(), read_vec(o.at("p"), "obstacle.p"),
+                   o.at("r").get<double>(), o.at("vmax").get<double>()});
+  return out;
+}
+
+json robot_json(const RobotPose& p) {
+  return {{"p", vec(p.position)}, {"heading", p.heading}, {"speed", p.speed}};
+}
+
+RobotPose robot_from(const json& j) {
+  return {read_vec(j.at("p"), "robot.p"), j.at("heading").get<double>(),
+          j.at("speed").get<double>()};
+}
+
+json intervals_json(const std::vector<AngleInterval>& v) {
+  json a = json::array();
+  for (const AngleInterval& i : v) a.push_back(json::array({i.lo, i.hi}));
+  return a;
+}
+
+std::vector<AngleInterval> intervals_from(const json& j) {
+  std::vector<AngleInterval> v;
+  for (const json& i : j) v.push_back({i.at(0).get<double>(), i.at(1).get<double>()});
+  return v;
+}
+
+json stats_json(const PlanStats& s) {
+  json j = {{"scalars", s.scalars}};
+  if (s.vo_computed) {
+    j["safe_forward"] = intervals_json(s.safe_forward);
+    j["safe_backward"] = intervals_json(s.safe_backward);
+  }
+  if (!s.root_actions.empty()) {
+    json a = json::array();
+    for (const RootActionStat& r : s.root_actions)
+      a.push_back(json::array({r.action.speed, r.action.heading, r.q, r.visits}));
+    j["root_actions"] = a;
+  }
+  return j;
+}
+
+PlanStats stats_from(const json& j) {
+  PlanStats s;
+  s.scalars = j.at("scalars").get<std::map<std::string, double>>();
+  if (j.contains("safe_forward")) {
+    s.vo_computed = true;
+    s.safe_forward = intervals_from(j.at("safe_forward"));
+    s.safe_backward = intervals_from(j.at("safe_backward"));
+  }
+  if (j.contains("root_actions"))
+    for (const json& a : j.at("root_actions"))
+      s.root_actions.push_back({{a.at(0).get<double>(), a.at(1).get<double>()},
+                                a.at(2).get<double>(), a.at(3).get<int>()});
+  return s;
+}
+
+}  // namespace
+
+json to_json(const EpisodeRecord& r) {
+  json walls = json::array();
+  for (const Segment& s : r.world.walls) walls.push_back(json::array({vec(s.a), vec(s.b)}));
+  json header = {{"version", r.version},
+                 {"scenario_file", r.scenario_file},
+                 {"scenario", r.scenario},
+                 {"seed", r.seed},
+                 {"planner", {{"name", r.planner}, {"params", r.planner_params}}},
+                 {"world",
+                  {{"map", {vec(r.world.map.min), vec(r.world.map.max)}},
+                   {"walls", walls},
+                   {"border_wall_count", r.world.border_wall_count},
+                   {"goal", vec(r.world.goal)},
+                   {"goal_tolerance", r.world.goal_tolerance},
+                   {"robot_radius", r.world.robot_radius},
+                   {"dt", r.world.dt},
+                   {"substeps", r.world.substeps}}},
+                 {"initial", {{"robot", robot_json(r.initial_robot)},
+                              {"obstacles", obstacles_json(r.initial_obstacles)}}}};
+  json steps = json::array();
+  for (const StepRecord& s : r.steps) {
+    json contacts = json::array();
+    for (const ContactEvent& c : s.contacts) contacts.push_back(contact_json(c));
+    steps.push_back({{"step", s.step},
+                     {"time", s.time},
+                     {"action", {{"speed", s.action.speed}, {"heading", s.action.heading}}},
+                     {"reward", s.reward},
+                     {"robot", robot_json(s.robot)},
+                     {"obstacles", obstacles_json(s.obstacles)},
+                     {"contacts", contacts},
+                     {"planning_time", s.planning_time},
+                     {"stats", stats_json(s.stats)},
+                     {"warnings", s.warnings}});
+  }
+  const EpisodeSummary& m = r.summary;
+  json summary = {{"outcome", to_string(m.outcome)},
+                  {"steps", m.steps},
+                  {"discounted_return", m.discounted_return},
+                  {"undiscounted_return", m.undiscounted_return},
+                  {"collided_while_moving", m.collided_while_moving},
+                  {"any_collision", m.any_collision},
+                  {"contacts", m.contacts},
+                  {"contacts_missed_by_step_end", m.contacts_missed_by_step_end},
+                  {"path_length", m.path_length},
+                  {"min_clearance", m.min_clearance},
+                  {"mean_planning_time", m.mean_planning_time},
+                  {"max_planning_time", m.max_planning_time},
+                  {"warnings", m.warnings},
+                  {"hash", hash_hex(m.hash)}};
+  summary["collision"] = m.collision ? contact_json(*m.collision) : json(nullptr);
+  return {{"header", header}, {"steps", steps}, {"summary", summary}};
+}
+
+EpisodeRecord record_from_json(const json& j) {
+  try {
+    EpisodeRecord r;
+    const json& h = j.at("header");
+    r.version = h.at("version").get<std::string>();
+    r.scenario_file = h.at("scenario_file").get<std::string>();
+    r.scenario = h.at("scenario");
+    r.seed = h.at("seed").get<std::uint64_t>();
+    r.planner = h.at("planner").at("name").get<std::string>();
+    r.planner_params = h.at("planner").at("params").get<std::map<std::string, std::string>>();
+    const json& w = h.at("world");
+    r.world.map = {read_vec(w.at("map").at(0), "map"), read_vec(w.at("map").at(1), "map")};
+    for (const json& s : w.at("walls"))
+      r.world.walls.push_back({read_vec(s.at(0), "wall"), read_vec(s.at(1), "wall")});
+    r.world.border_wall_count = w.at("border_wall_count").get<int>();
+    r.world.goal = read_vec(w.at("goal"), "goal");
+    r.world.goal_tolerance = w.at("goal_tolerance").get<double>();
+    r.world.robot_radius = w.at("robot_radius").get<double>();
+    r.world.dt = w.at("dt").get<double>();
+    r.world.substeps = w.at("substeps").get<int>();
+    r.initial_robot = robot_from(h.at("initial").at("robot"));
+    r.initial_obstacles = obstacles_from(h.at("initial").at("obstacles"));
+    for (const json& s : j.at("steps")) {
+      StepRecord st;
+      st.step = s.at("step").get<int>();
+      st.time = s.at("time").get<double>();
+      st.action = {s.at("action").at("speed").get<double>(),
+                   s.at("action").at("heading").get<double>()};
+      st.reward = s.at("reward").get<double>();
+      st.robot = robot_from(s.at("robot"));
+      st.obstacles = obstacles_from(s.at("obstacles"));
+      for (const json& c : s.at("contacts")) st.contacts.push_back(contact_from(c));
+      st.planning_time = s.at("planning_time").get<double>();
+      st.stats = stats_from(s.at("stats"));
+      st.warnings = s.at("warnings").get<std::vector<std::string>>();
+      r.steps.push_back(std::move(st));
+    }
+    const json& m = j.at("summary");
+    const auto outcome = outcome_from_string(m.at("outcome").get<std::string>());
+    VOMCTS_CHECK(outcome, "record: summary.outcome: unknown value");
+    r.summary.outcome = *outcome;
+    r.summary.steps = m.at("steps").get<int>();
+    r.summary.discounted_return = m.at("discounted_return").get<double>();
+    r.summary.undiscounted_return = m.at("undiscounted_return").get<double>();
+    r.summary.collided_while_moving = m.at("collided_while_moving").get<bool>();
+    r.summary.any_collision = m.at("any_collision").get<bool>();
+    r.summary.contacts = m.at("contacts").get<int>();
+    r.summary.contacts_missed_by_step_end = m.at("contacts_missed_by_step_end").get<int>();
+    r.summary.path_length = m.at("path_length").get<double>();
+    r.summary.min_clearance = m.at("min_clearance").get<double>();
+    r.summary.mean_planning_time = m.at("mean_planning_time").get<double>();
+    r.summary.max_planning_time = m.at("max_planning_time").get<double>();
+    r.summary.warnings = m.at("warnings").get<int>();
+    r.summary.hash = std::stoull(m.at("hash").get<std::string>(), nullptr, 16);
+    if (!m.at("collision").is_null()) r.summary.collision = contact_from(m.at("collision"));
+    return r;
+  } catch (const json::exception& e) {
+    throw Error(detail::concat("not an episode record: ", e.what()));
+  }
+}
+
+void write_record(const EpisodeRecord& record, const std::string& path) {
+  write_file_atomically(path, to_json(record).dump(1) + "\n");
+}
+
+EpisodeRecord read_record(const std::string& path) {
+  const std::string text = read_text_file(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(detail::concat(path, ": not JSON: ", e.what()));
+  }
+  try {
+    return record_from_json(j);
+  } catch (const Error& e) {
+    throw Error(detail::concat(path, ": ", e.what()));
+  }
+}
+
+}  // namespace vomcts

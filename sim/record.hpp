@@ -1,0 +1,132 @@
+#pragma once
+// The episode record: what happened, step by step, written as one JSON file
+// per episode (docs/record.md documents every field and the episode hash).
+// The renderer, metrics and sweeps read only this; none of them sees Box2D.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/action.hpp"
+#include "core/planner.hpp"
+#include "core/snapshot.hpp"
+
+namespace vomcts {
+
+/// The kind of body the robot touched.
+enum class BodyKind { obstacle, wall };
+
+/// One robot contact reported by Box2D during a sub-step.
+struct ContactEvent {
+  int step = 0;              ///< macro-step in which it began
+  int substep = 0;           ///< 1..substeps: the sub-step at whose end it was first touching
+  double time = 0.0;         ///< s since the episode start
+  BodyKind kind = BodyKind::obstacle;
+  int body_id = 0;           ///< obstacle id, or wall index (borders are 0..3)
+  bool border_wall = false;  ///< a map border (the outcome is then out_of_bounds)
+  Vec2 point = Vec2::Zero();   ///< m, world contact point
+  Vec2 normal = Vec2::Zero();  ///< unit, from the robot towards the other body
+  double closing_speed = 0.0;  ///< m/s along the normal (> 0: the gap was closing)
+  double robot_share = 0.0;    ///< share of closing_speed due to the robot, in [0, 1] when closing
+  double obstacle_share = 0.0; ///< share due to the obstacle (0 for walls)
+  bool robot_moving = false;   ///< the reference's flag: the action's speed was not 0
+  bool missed_by_step_end = false;  ///< the reference's step-end check would not see it
+};
+
+/// An obstacle's state at one instant.
+struct ObstacleState {
+  int id = 0;
+  Vec2 position = Vec2::Zero();  ///< m
+  double radius = 0.2;           ///< m
+  double max_speed = 0.2;        ///< m/s
+};
+
+/// Robot pose at one instant.
+struct RobotPose {
+  Vec2 position = Vec2::Zero();  ///< m
+  double heading = 0.0;          ///< rad
+  double speed = 0.0;            ///< m/s (of the action just applied)
+};
+
+/// One macro-step: the decision taken at `time` and the state it led to.
+struct StepRecord {
+  int step = 0;                  ///< 0-based
+  double time = 0.0;             ///< s, at the start of the step
+  Action action;
+  double reward = 0.0;
+  RobotPose robot;               ///< after the step
+  std::vector<ObstacleState> obstacles;  ///< after the step (present ones)
+  std::vector<ContactEvent> contacts;    ///< began during this step
+  double planning_time = 0.0;    ///< s, steady clock, planner call only
+  PlanStats stats;               ///< the planner's report for this decision
+  std::vector<std::string> warnings;  ///< e.g. a non-finite action replaced by stop
+};
+
+/// Static facts of the episode the renderer and analyses need.
+struct WorldInfo {
+  Bounds map;
+  std::vector<Segment> walls;  ///< borders first
+  int border_wall_count = 4;
+  Vec2 goal = Vec2::Zero();
+  double goal_tolerance = 0.3;
+  double robot_radius = 0.3;
+  double dt = 1.0;
+  int substeps = 20;
+};
+
+enum class Outcome { success, collision, out_of_bounds, timeout };
+const char* to_string(Outcome o);
+std::optional<Outcome> outcome_from_string(const std::string& s);
+
+struct EpisodeSummary {
+  Outcome outcome = Outcome::timeout;
+  int steps = 0;
+  double discounted_return = 0.0;
+  double undiscounted_return = 0.0;
+  std::optional<ContactEvent> collision;  ///< the contact (or step-end overlap) that ended it
+  bool collided_while_moving = false;    ///< the paper's collision-rate flag
+  bool any_collision = false;            ///< any robot contact at all, moving or not
+  int contacts = 0;                      ///< contacts over the episode
+  int contacts_missed_by_step_end = 0;
+  double path_length = 0.0;              ///< m
+  double min_clearance = 0.0;            ///< m, surface gap to the nearest obstacle or wall, at step ends
+  double mean_planning_time = 0.0;       ///< s
+  double max_planning_time = 0.0;        ///< s
+  int warnings = 0;
+  std::uint64_t hash = 0;                ///< episode hash (docs/record.md)
+};
+
+struct EpisodeRecord {
+  // header
+  std::string version;
+  std::string scenario_file;
+  nlohmann::json scenario;    ///< the resolved scenario (obstacles placed for this seed)
+  std::uint64_t seed = 0;
+  std::string planner;
+  std::map<std::string, std::string> planner_params;
+  WorldInfo world;
+  RobotPose initial_robot;
+  std::vector<ObstacleState> initial_obstacles;
+  // body
+  std::vector<StepRecord> steps;
+  EpisodeSummary summary;
+};
+
+/// The episode hash over the initial state and every step's robot and
+/// obstacle positions, as documented in docs/record.md.
+std::uint64_t episode_hash(const EpisodeRecord& record);
+
+/// Hash as 16 lower-case hex digits.
+std::string hash_hex(std::uint64_t h);
+
+nlohmann::json to_json(const EpisodeRecord& record);
+/// Throws vomcts::Error naming the field when the JSON is not a record.
+EpisodeRecord record_from_json(const nlohmann::json& j);
+/// Writes the record atomically (temporary file, then rename).
+void write_record(const EpisodeRecord& record, const std::string& path);
+EpisodeRecord read_record(const std::string& path);
+
+}  // namespace vomcts

@@ -1,0 +1,44 @@
+// `vomcts planners`: lists every planner and its parameters.
+#include <iostream>
+
+#include "planners/registry.hpp"
+#include "tools/commands.hpp"
+
+namespace vomcts::cli {
+
+namespace {
+const char* type_name(ParamType t) {
+  switch (t) {
+    case ParamType::real: return "real";
+    case ParamType::integer: return "int";
+    case ParamType::boolean: return "bool";
+    case ParamType::choice: return "choice";
+  }
+  return "?";
+}
+}  // namespace
+
+void add_planners_command(CLI::App& app, Action& chosen) {
+  auto* cmd = app.add_subcommand("planners", "List planners and their parameters");
+  cmd->callback([&chosen] {
+    chosen = [] {
+      for (const PlannerInfo& info : planner_registry()) {
+        std::cout << info.name << ": " << info.doc << "\n";
+        for (const ParamSpec& p : info.params) {
+          std::cout << "  " << p.name << " (" << type_name(p.type) << ", default "
+                    << p.default_value;
+          if (p.type == ParamType::real || p.type == ParamType::integer)
+            std::cout << ", range [" << format_real(p.min) << ", " << format_real(p.max) << "]";
+          if (p.type == ParamType::choice) {
+            std::cout << ", one of";
+            for (const auto& c : p.choices) std::cout << " " << c;
+          }
+          std::cout << "): " << p.doc << "\n";
+        }
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace vomcts::cli

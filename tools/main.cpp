@@ -1,0 +1,28 @@
+// vomcts: the command line. Errors print one line to stderr and exit non-zero.
+#include <iostream>
+
+#include "core/error.hpp"
+#include "tools/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vomcts::cli;
+  CLI::App app{"vomcts: online motion planning among moving obstacles (MCTS + Velocity Obstacles)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", VOMCTS_VERSION);
+  Action chosen;
+  for (Registrar add : {add_planners_command}) add(app, chosen);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return chosen ? chosen() : 2;
+  } catch (const vomcts::Error& e) {
+    std::cerr << "vomcts: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "vomcts: error: " << e.what() << "\n";
+    return 1;
+  }
+}
