@@ -87,8 +87,8 @@ struct EpisodeSummary {
   double discounted_return = 0.0;
   double undiscounted_return = 0.0;
   std::optional<ContactEvent> collision;  ///< the contact (or step-end overlap) that ended it
-  bool collided_while_moving = false;    ///< the paper's collision-rate flag
-  bool any_collision = false;            ///< any robot contact at all, moving or not
+  bool collided_while_moving = false;    ///< ended in a collision while the action's speed was not 0 (the paper's collision rate)
+  bool any_collision = false;            ///< ended in a collision with an obstacle or interior wall, moving or not
   int contacts = 0;                      ///< contacts over the episode
   int contacts_missed_by_step_end = 0;
   double path_length = 0.0;              ///< m

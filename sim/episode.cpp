@@ -1,0 +1,146 @@
+#include "sim/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/hash.hpp"
+#include "sim/world.hpp"
+
+namespace vomcts {
+
+namespace {
+
+void fill_header(EpisodeRecord& r, const Scenario& s, const World& world, std::uint64_t seed) {
+  r.version = VOMCTS_VERSION;
+  r.scenario_file = s.path;
+  r.scenario = scenario_to_json(s, world.resolved_obstacles());
+  r.seed = seed;
+  r.world = world.info();
+  r.initial_robot = world.robot();
+  r.initial_obstacles = world.obstacles();
+}
+
+/// Running episode hash: the same words episode_hash() reads from a record.
+void hash_state(Fnv1a64& h, std::int64_t step, const RobotPose& robot,
+                const std::vector<ObstacleState>& obstacles) {
+  h.add_i64(step);
+  h.add_double(robot.position.x());
+  h.add_double(robot.position.y());
+  h.add_i64(static_cast<std::int64_t>(obstacles.size()));
+  for (const ObstacleState& o : obstacles) {
+    h.add_i64(o.id);
+    h.add_double(o.position.x());
+    h.add_double(o.position.y());
+  }
+}
+
+bool snapshot_is_finite(const Snapshot& s) {
+  bool ok = std::isfinite(s.robot.position.x()) && std::isfinite(s.robot.position.y()) &&
+            std::isfinite(s.robot.heading);
+  for (const ObstacleView& o : s.obstacles)
+    ok = ok && std::isfinite(o.position.x()) && std::isfinite(o.position.y()) &&
+         std::isfinite(o.radius) && std::isfinite(o.max_speed);
+  return ok;
+}
+
+}  // namespace
+
+bool action_is_finite(const Action& a) { return std::isfinite(a.speed) && std::isfinite(a.heading); }
+
+EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed) {
+  const World world(scenario, seed);
+  EpisodeRecord r;
+  fill_header(r, scenario, world, seed);
+  r.summary.min_clearance = world.clearance();
+  Fnv1a64 h;
+  hash_state(h, -1, r.initial_robot, r.initial_obstacles);
+  r.summary.hash = h.value();
+  return r;
+}
+
+EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunOptions& options) {
+  World world(scenario, options.seed);
+  EpisodeRecord record;
+  fill_header(record, scenario, world, options.seed);
+  record.planner = options.planner_name.empty() ? planner.name() : options.planner_name;
+  record.planner_params = options.planner_params.values();
+
+  const ProblemSpec& problem = world.problem();
+  const int max_steps = options.max_steps > 0 ? options.max_steps : problem.max_steps;
+  const double d_max = problem.distance_scale();
+  EpisodeSummary& sum = record.summary;
+  sum.outcome = Outcome::timeout;
+  sum.min_clearance = world.clearance();
+  Fnv1a64 hash;
+  hash_state(hash, -1, record.initial_robot, record.initial_obstacles);
+
+  planner.reset();
+  Vec2 previous_position = record.initial_robot.position;
+  double discount = 1.0, planning_total = 0.0;
+  for (int k = 0; k < max_steps; ++k) {
+    StepRecord st;
+    st.step = k;
+    st.time = k * problem.dt;
+    const Snapshot snap = world.snapshot();
+    Rng rng(derive_seed(options.seed, "planner", static_cast<std::uint64_t>(k)));
+
+    PlanResult plan;
+    if (!snapshot_is_finite(snap)) {
+      st.warnings.push_back("non-finite value in the snapshot: planner skipped, robot stopped");
+      plan.action = {0.0, std::isfinite(snap.robot.heading) ? snap.robot.heading : 0.0};
+    } else {
+      const auto t0 = std::chrono::steady_clock::now();
+      plan = planner.plan(snap, rng);
+      st.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (!action_is_finite(plan.action)) {
+      st.warnings.push_back("planner returned a non-finite action: replaced by stop");
+      plan.action = {0.0, snap.robot.heading};
+    }
+    for (const auto& [name, value] : plan.stats.scalars)
+      if (!std::isfinite(value)) st.warnings.push_back("non-finite planner statistic '" + name + "'");
+
+    const WorldStepResult res = world.step(plan.action);
+    st.action = {plan.action.speed, wrap_angle(plan.action.heading)};
+    st.robot = world.robot();
+    st.obstacles = world.obstacles();
+    st.contacts = res.contacts;
+    st.stats = std::move(plan.stats);
+    st.warnings.insert(st.warnings.end(), res.warnings.begin(), res.warnings.end());
+    st.reward = step_reward(problem.reward, res.event, st.robot.position, problem.goal, d_max);
+
+    sum.discounted_return += discount * st.reward;
+    sum.undiscounted_return += st.reward;
+    discount *= problem.reward.gamma;
+    sum.path_length += (st.robot.position - previous_position).norm();
+    previous_position = st.robot.position;
+    sum.min_clearance = std::min(sum.min_clearance, world.clearance());
+    sum.contacts += static_cast<int>(res.contacts.size());
+    for (const ContactEvent& c : res.contacts)
+      if (c.missed_by_step_end) ++sum.contacts_missed_by_step_end;
+    sum.warnings += static_cast<int>(st.warnings.size());
+    planning_total += st.planning_time;
+    sum.max_planning_time = std::max(sum.max_planning_time, st.planning_time);
+    sum.steps = k + 1;
+    hash_state(hash, k, st.robot, st.obstacles);
+
+    const StepEvent event = res.event;
+    if (res.ending && event != StepEvent::none) sum.collision = res.ending;
+    if (event == StepEvent::collision) {
+      // The reference's two flags: any collision, and a collision while the robot moved.
+      sum.any_collision = true;
+      sum.collided_while_moving = res.ending && res.ending->robot_moving;
+    }
+    if (options.keep_steps) record.steps.push_back(std::move(st));
+    if (event == StepEvent::goal) sum.outcome = Outcome::success;
+    if (event == StepEvent::collision) sum.outcome = Outcome::collision;
+    if (event == StepEvent::out_of_bounds) sum.outcome = Outcome::out_of_bounds;
+    if (event != StepEvent::none) break;
+  }
+  sum.mean_planning_time = sum.steps > 0 ? planning_total / sum.steps : 0.0;
+  sum.hash = hash.value();
+  return record;
+}
+
+}  // namespace vomcts

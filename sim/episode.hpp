@@ -1,0 +1,31 @@
+#pragma once
+// The episode loop: snapshot -> planner -> action -> world step (contacts) ->
+// reward -> termination, recorded step by step.
+#include <cstdint>
+#include <string>
+
+#include "core/params.hpp"
+#include "core/planner.hpp"
+#include "sim/record.hpp"
+#include "sim/scenario.hpp"
+
+namespace vomcts {
+
+struct RunOptions {
+  std::string planner_name;        ///< for the record header
+  Params planner_params;           ///< for the record header
+  std::uint64_t seed = 1;          ///< episode seed: obstacles, placement and planner streams
+  int max_steps = 0;               ///< 0: the scenario's
+  bool keep_steps = true;          ///< false: summary only (sweeps), hash still computed
+};
+
+/// Runs one episode of `scenario` with `planner` (reset() first).
+EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunOptions& options);
+
+/// A record with no steps: the scenario's initial state for `seed` (for drawing).
+EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed);
+
+/// True when every value the planner returned is finite.
+bool action_is_finite(const Action& a);
+
+}  // namespace vomcts

@@ -1,0 +1,148 @@
+#pragma once
+// A scenario: the static model of an episode, loaded from YAML (docs/scenarios.md
+// documents every field). Obstacles come as explicit entries, generated groups
+// and playback files; generated ones are placed per seed by resolve_obstacles().
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/action.hpp"
+#include "core/geometry.hpp"
+#include "core/reward.hpp"
+
+namespace vomcts {
+
+/// Which check ends an episode on a collision.
+enum class CollisionMode {
+  contact,   ///< a Box2D contact in any sub-step (the default)
+  step_end,  ///< the reference's centre-distance check at step ends only
+};
+
+/// The kinds of obstacle behaviour (docs/scenarios.md, §2).
+enum class BehaviourType { intention, intention_text, static_, linear, trefoil, waypoints, playback };
+
+const char* to_string(BehaviourType t);
+
+/// Parsed trajectories of a playback CSV (step,id,x,y), shared by its obstacles.
+struct PlaybackData {
+  std::string path;
+  /// positions[id][step]; a step past the end, or NaN, means removed.
+  std::map<int, std::vector<Vec2>> positions;
+  int steps = 0;  ///< number of steps in the file
+};
+
+/// Parameters of a behaviour; fields not used by its type are ignored.
+struct BehaviourSpec {
+  BehaviourType type = BehaviourType::static_;
+  // intention (code, §2)
+  double full_speed_probability = 0.5;  ///< P(speed = max_speed)
+  double speed_noise = 0.15;            ///< else speed ~ U(-speed_noise, speed_noise), m/s
+  double heading_noise = 1.25;          ///< rad, heading = goal direction + U(-h, h)
+  double remove_radius = 1.0;           ///< m; removed once this close to its goal (0: never)
+  std::optional<Vec2> goal;             ///< fixed goal; default: a random map corner (code) or point (text)
+  // linear
+  Vec2 velocity = Vec2::Zero();         ///< m/s
+  // trefoil
+  double direction = 1.0;               ///< +1 or -1, the +- of §2
+  double phase = 0.0;                   ///< s, added to t
+  double scale = 1.0;                   ///< multiplies the trefoil displacement
+  // waypoints
+  std::vector<Vec2> waypoints;          ///< m, visited in a loop
+  double speed = 0.2;                   ///< m/s
+  // playback
+  std::shared_ptr<const PlaybackData> playback;
+  int playback_id = 0;
+};
+
+/// One obstacle, resolved: where it starts and how it moves.
+struct ObstacleSpec {
+  int id = 0;
+  Vec2 position = Vec2::Zero();  ///< m, at step 0
+  double radius = 0.2;           ///< m
+  double max_speed = 0.2;        ///< m/s, what planners are told (and what the world checks)
+  BehaviourSpec behaviour;
+};
+
+/// How a generated group places its obstacles.
+enum class PlacementRule {
+  grid,     ///< the code's: (floor(W U), floor(H U)) integer grid points
+  uniform,  ///< uniform in the map, disc inside the map
+};
+
+struct ObstacleGroup {
+  int count = 0;
+  PlacementRule placement = PlacementRule::grid;
+  double min_start_distance = 2.0;  ///< m, resampled while nearer to the robot start
+  double min_goal_distance = 0.0;   ///< m, resampled while nearer to the goal
+  double radius = 0.2;              ///< m
+  double max_speed = 0.2;           ///< m/s
+  BehaviourSpec behaviour;
+};
+
+struct RobotSpec {
+  Vec2 start = Vec2(1.0, 1.0);   ///< m
+  double heading = 0.39269908169872414;  ///< rad (pi/8)
+  Vec2 goal = Vec2(9.0, 9.0);    ///< m
+  double radius = 0.3;           ///< m
+  double max_speed = 0.3;        ///< m/s
+  double min_speed = -0.1;       ///< m/s (<= 0)
+  double max_turn_rate = 1.9;    ///< rad/s
+};
+
+struct EpisodeSpec {
+  double dt = 1.0;                 ///< s, t_s
+  int substeps = 20;               ///< Box2D steps per macro-step
+  int max_steps = 1000;
+  CollisionMode collision = CollisionMode::contact;
+  std::uint64_t seed = 1;          ///< default seed when none is given
+  int sensing_latency = 0;         ///< steps of lag in the obstacle positions planners see
+  ActionSpaceSpec action_space;
+};
+
+struct PlannerDefaults {
+  std::string name;                           ///< empty: none given
+  std::map<std::string, std::string> params;  ///< name -> value text
+};
+
+struct Scenario {
+  std::string path;         ///< the file it came from ("" when built in code)
+  std::string name;
+  std::string description;
+  Bounds map;
+  std::vector<Segment> interior_walls;  ///< the 4 borders are implicit
+  RobotSpec robot;
+  std::vector<ObstacleSpec> obstacles;  ///< explicit entries and playback files (ids assigned)
+  std::vector<ObstacleGroup> groups;    ///< generated per seed, ids after the explicit ones
+  EpisodeSpec episode;
+  RewardSpec reward;
+  PlannerDefaults planner;
+  nlohmann::json expect;                ///< the raw `expect:` block, for `vomcts test` (null if none)
+
+  /// The 4 border walls (bottom, right, top, left) followed by the interior ones.
+  std::vector<Segment> all_walls() const;
+};
+
+/// Loads and validates a scenario file. Throws vomcts::Error as
+/// "file:line:col: field: what is wrong".
+Scenario load_scenario(const std::string& path);
+/// Same, from YAML text; `name_for_errors` stands in for the file name and
+/// relative playback paths resolve against `base_dir`.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
+                        const std::string& base_dir = ".");
+
+/// Every obstacle of the scenario for this seed: explicit ones, then the
+/// groups placed with the stream derive_seed(seed, "placement").
+std::vector<ObstacleSpec> resolve_obstacles(const Scenario& scenario, std::uint64_t seed);
+
+/// Reads a playback CSV (step,id,x,y; '#' comment lines and a header allowed).
+std::shared_ptr<const PlaybackData> load_playback(const std::string& path);
+
+/// The resolved scenario as JSON, for record headers.
+nlohmann::json scenario_to_json(const Scenario& scenario, const std::vector<ObstacleSpec>& resolved);
+
+}  // namespace vomcts

@@ -1,0 +1,360 @@
+#include "sim/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "sim/behaviours.hpp"
+
+namespace vomcts {
+
+namespace {
+
+// Fixture user data: which body a fixture belongs to.
+constexpr std::uintptr_t kRobotTag = 1;
+std::uintptr_t obstacle_tag(std::size_t index) { return 2 + 2 * index; }
+std::uintptr_t wall_tag(std::size_t index) { return 3 + 2 * index; }
+
+b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+/// Collects the robot's contacts as Box2D reports them, and switches every
+/// contact's response off: the robot follows its commanded motion exactly and
+/// the episode loop, not the solver, decides what a contact means. Nothing
+/// here touches the world (it is locked inside callbacks).
+class ContactCollector final : public b2ContactListener {
+ public:
+  struct Begin {
+    std::uintptr_t other = 0;
+    int call = 0;  ///< which b2World::Step call of the macro-step reported it
+  };
+  void BeginContact(b2Contact* c) override {
+    const auto a = c->GetFixtureA()->GetUserData().pointer;
+    const auto b = c->GetFixtureB()->GetUserData().pointer;
+    if (a == kRobotTag) begins.push_back({b, call});
+    else if (b == kRobotTag) begins.push_back({a, call});
+  }
+  void PreSolve(b2Contact* c, const b2Manifold*) override { c->SetEnabled(false); }
+  std::vector<Begin> begins;
+  int call = 0;
+};
+
+struct ObstacleSlot {
+  ObstacleSpec spec;
+  std::unique_ptr<ObstacleBehaviour> behaviour;
+  b2Body* body = nullptr;
+  bool present = true;
+  Vec2 position = Vec2::Zero();  ///< at the current step start
+  Vec2 target = Vec2::Zero();    ///< at the current step end (valid during step())
+};
+
+}  // namespace
+
+struct World::Impl {
+  Scenario scenario;
+  std::uint64_t seed = 0;
+  ProblemSpec problem;
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  ContactCollector collector;
+  b2Body* robot_body = nullptr;
+  RobotState robot;  // position, heading, speed kept in double
+  std::vector<ObstacleSlot> obstacles;
+  std::vector<std::vector<ObstacleView>> seen;  // per step start: what a planner sees
+  std::vector<ObstacleSpec> resolved;           // as placed for this seed
+  int step = 0;
+
+  Impl(const Scenario& s, std::uint64_t sd) : scenario(s), seed(sd) {
+    problem.map = s.map;
+    problem.walls = s.all_walls();
+    problem.goal = s.robot.goal;
+    problem.dt = s.episode.dt;
+    problem.max_steps = s.episode.max_steps;
+    problem.reward = s.reward;
+    problem.action_space = s.episode.action_space;
+
+    robot.position = s.robot.start;
+    robot.heading = wrap_angle(s.robot.heading);
+    robot.speed = 0.0;
+    robot.radius = s.robot.radius;
+    robot.max_speed = s.robot.max_speed;
+    robot.min_speed = s.robot.min_speed;
+    robot.max_turn_rate = s.robot.max_turn_rate;
+
+    world.SetContactListener(&collector);
+    world.SetAllowSleeping(false);
+    world.SetContinuousPhysics(false);  // contacts are disabled; no TOI stops wanted
+
+    // Walls: one static body, one edge fixture per segment. The edge's skin
+    // (b2_polygonRadius) is set to 0 so a contact means exactly distance <= r.
+    b2BodyDef wall_def;
+    b2Body* walls = world.CreateBody(&wall_def);
+    for (std::size_t i = 0; i < problem.walls.size(); ++i) {
+      b2EdgeShape edge;
+      edge.SetTwoSided(to_b2(problem.walls[i].a), to_b2(problem.walls[i].b));
+      edge.m_radius = 0.0f;
+      b2FixtureDef fd;
+      fd.shape = &edge;
+      fd.userData.pointer = wall_tag(i);
+      walls->CreateFixture(&fd);
+    }
+
+    b2BodyDef rd;
+    rd.type = b2_dynamicBody;
+    rd.fixedRotation = true;
+    rd.bullet = true;
+    rd.position = to_b2(robot.position);
+    robot_body = world.CreateBody(&rd);
+    robot_body->SetSleepingAllowed(false);
+    b2CircleShape disc;
+    disc.m_radius = static_cast<float>(robot.radius);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = 1.0f;
+    fd.userData.pointer = kRobotTag;
+    robot_body->CreateFixture(&fd);
+
+    resolved = resolve_obstacles(s, seed);
+    for (ObstacleSpec spec : resolved) {
+      ObstacleSlot slot;
+      slot.behaviour = make_behaviour(spec, s.map, s.episode.dt, seed);
+      slot.position = spec.position;
+      slot.present = !slot.behaviour->finished(slot.position);
+      b2BodyDef od;
+      od.type = b2_kinematicBody;
+      od.position = to_b2(spec.position);
+      od.enabled = slot.present;
+      slot.body = world.CreateBody(&od);
+      b2CircleShape c;
+      c.m_radius = static_cast<float>(spec.radius);
+      b2FixtureDef ofd;
+      ofd.shape = &c;
+      ofd.userData.pointer = obstacle_tag(obstacles.size());
+      slot.body->CreateFixture(&ofd);
+      slot.spec = std::move(spec);
+      obstacles.push_back(std::move(slot));
+    }
+    seen.push_back(current_view());
+  }
+
+  std::vector<ObstacleView> current_view() const {
+    std::vector<ObstacleView> v;
+    v.reserve(obstacles.size());
+    for (const ObstacleSlot& o : obstacles)
+      if (o.present) v.push_back({o.spec.id, o.position, o.spec.radius, o.spec.max_speed});
+    return v;
+  }
+
+  /// Where the step-end check of the reference would see the robot touching
+  /// `tag`'s body, given end positions.
+  bool step_end_overlap(std::uintptr_t tag, const Vec2& p) const {
+    if (tag % 2 == 0) {
+      const ObstacleSlot& o = obstacles[(tag - 2) / 2];
+      return o.present && (o.target - p).norm() <= robot.radius + o.spec.radius;
+    }
+    const std::size_t wall = (tag - 3) / 2;
+    if (wall < 4) return !problem.map.contains_disc(p, robot.radius) &&
+                         distance_to_segment(problem.walls[wall], p) <= robot.radius;
+    return distance_to_segment(problem.walls[wall], p) <= robot.radius;
+  }
+
+  ContactEvent make_contact(std::uintptr_t tag, int substep, const Vec2& robot_velocity,
+                            const Vec2& p0, const Vec2& p1, bool moving) const {
+    const int S = scenario.episode.substeps;
+    const double f = static_cast<double>(substep) / S;
+    const Vec2 pr = p0 + f * (p1 - p0);
+    ContactEvent c;
+    c.step = step;
+    c.substep = substep;
+    c.time = (step + f) * problem.dt;
+    c.robot_moving = moving;
+    Vec2 other_velocity = Vec2::Zero();
+    Vec2 toward;
+    if (tag % 2 == 0) {
+      const ObstacleSlot& o = obstacles[(tag - 2) / 2];
+      c.kind = BodyKind::obstacle;
+      c.body_id = o.spec.id;
+      const Vec2 po = o.position + f * (o.target - o.position);
+      other_velocity = (o.target - o.position) / problem.dt;
+      toward = po - pr;
+    } else {
+      const std::size_t wall = (tag - 3) / 2;
+      c.kind = BodyKind::wall;
+      c.body_id = static_cast<int>(wall);
+      c.border_wall = wall < 4;
+      toward = closest_point(problem.walls[wall], pr) - pr;
+    }
+    const double len = toward.norm();
+    c.normal = len > 0.0 ? Vec2(toward / len) : Vec2(unit(robot.heading));
+    c.point = pr + robot.radius * c.normal;
+    const double robot_part = std::max(0.0, robot_velocity.dot(c.normal));
+    const double other_part = std::max(0.0, -other_velocity.dot(c.normal));
+    c.closing_speed = robot_velocity.dot(c.normal) - other_velocity.dot(c.normal);
+    if (robot_part + other_part > 0.0) {
+      c.robot_share = robot_part / (robot_part + other_part);
+      c.obstacle_share = other_part / (robot_part + other_part);
+    }
+    return c;
+  }
+
+  WorldStepResult advance(const Action& action) {
+    WorldStepResult result;
+    const int S = scenario.episode.substeps;
+    const double dt = problem.dt;
+    const float h = static_cast<float>(dt / S);
+
+    Action a = action;
+    a.heading = wrap_angle(a.heading);
+    const Vec2 p0 = robot.position;
+    const Vec2 v_robot = a.speed * unit(a.heading);
+    const Vec2 p1 = p0 + dt * v_robot;
+
+    // Every obstacle's step-end position first, from the same start state.
+    for (ObstacleSlot& o : obstacles) {
+      if (!o.present) continue;
+      const std::optional<Vec2> next = o.behaviour->next(step, o.position);
+      if (!next) {
+        o.present = false;
+        o.body->SetEnabled(false);
+        continue;
+      }
+      o.target = *next;
+      if ((o.target - o.position).norm() > o.spec.max_speed * dt * (1.0 + 1e-9) + 1e-12)
+        result.warnings.push_back(detail::concat("obstacle ", o.spec.id, " moved faster than its max_speed ",
+                                                 o.spec.max_speed, " m/s"));
+      o.body->SetLinearVelocity(to_b2((o.target - o.position) / dt));
+    }
+    robot_body->SetLinearVelocity(to_b2(v_robot));
+
+    // Box2D reports a contact in the Step call after the one that moved the
+    // bodies into touch (Collide runs before integration). Call c = 1..S
+    // therefore reports touching at the end of sub-step c - 1, and a final
+    // Step(0) collides the end positions (sub-step S) without integrating.
+    collector.begins.clear();
+    for (int c = 1; c <= S; ++c) {
+      collector.call = c - 1;
+      world.Step(h, 1, 1);
+    }
+    // Pin the bodies to the exact double-precision step-end positions.
+    robot_body->SetTransform(to_b2(p1), 0.0f);
+    for (ObstacleSlot& o : obstacles)
+      if (o.present) o.body->SetTransform(to_b2(o.target), 0.0f);
+    collector.call = S;
+    world.Step(0.0f, 1, 1);
+
+    const bool moving = a.speed != 0.0;
+    for (const auto& b : collector.begins) {
+      ContactEvent c = make_contact(b.other, std::max(b.call, 0), v_robot, p0, p1, moving);
+      c.missed_by_step_end = !step_end_overlap(b.other, p1);
+      result.contacts.push_back(c);
+    }
+    std::stable_sort(result.contacts.begin(), result.contacts.end(),
+                     [](const ContactEvent& x, const ContactEvent& y) { return x.substep < y.substep; });
+
+    // Step-end state (the reference's check needs it).
+    robot.position = p1;
+    robot.heading = a.heading;
+    robot.speed = a.speed;
+
+    // The reference's step-end check, in its order.
+    const bool at_goal = goal_reached(problem.reward, p1, problem.goal);
+    std::optional<std::uintptr_t> overlap_obstacle, overlap_wall;
+    for (std::size_t i = 0; i < obstacles.size() && !overlap_obstacle; ++i)
+      if (step_end_overlap(obstacle_tag(i), p1)) overlap_obstacle = obstacle_tag(i);
+    for (std::size_t w = 4; w < problem.walls.size() && !overlap_wall; ++w)
+      if (step_end_overlap(wall_tag(w), p1)) overlap_wall = wall_tag(w);
+    const bool out = !problem.map.contains_disc(p1, robot.radius);
+
+    if (scenario.episode.collision == CollisionMode::contact && !result.contacts.empty()) {
+      result.ending = result.contacts.front();
+      result.event = result.ending->border_wall ? StepEvent::out_of_bounds : StepEvent::collision;
+    } else if (at_goal) {
+      result.event = StepEvent::goal;
+    } else if (overlap_obstacle || overlap_wall) {
+      result.event = StepEvent::collision;
+      result.ending = make_contact(overlap_obstacle ? *overlap_obstacle : *overlap_wall, S, v_robot, p0, p1, moving);
+      if (scenario.episode.collision == CollisionMode::contact)
+        result.warnings.push_back("step-end overlap without a Box2D contact");
+    } else if (out) {
+      result.event = StepEvent::out_of_bounds;
+      std::uintptr_t border = wall_tag(0);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t w = 0; w < 4; ++w) {
+        const double d = distance_to_segment(problem.walls[w], p1);
+        if (d < nearest) nearest = d, border = wall_tag(w);
+      }
+      result.ending = make_contact(border, S, v_robot, p0, p1, moving);
+    }
+
+    for (ObstacleSlot& o : obstacles) {
+      if (!o.present) continue;
+      o.position = o.target;
+      if (o.behaviour->finished(o.position)) {
+        o.present = false;
+        o.body->SetEnabled(false);
+      }
+    }
+    ++step;
+    seen.push_back(current_view());
+    return result;
+  }
+};
+
+World::World(const Scenario& scenario, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(scenario, seed)) {}
+World::~World() = default;
+
+const ProblemSpec& World::problem() const { return impl_->problem; }
+
+Snapshot World::snapshot() const {
+  Snapshot s;
+  s.problem = &impl_->problem;
+  s.step = impl_->step;
+  s.robot = impl_->robot;
+  const int lag = impl_->scenario.episode.sensing_latency;
+  s.obstacles = impl_->seen[static_cast<std::size_t>(std::max(0, impl_->step - lag))];
+  return s;
+}
+
+WorldStepResult World::step(const Action& action) { return impl_->advance(action); }
+
+int World::step_index() const { return impl_->step; }
+
+RobotPose World::robot() const {
+  return {impl_->robot.position, impl_->robot.heading, impl_->robot.speed};
+}
+
+std::vector<ObstacleState> World::obstacles() const {
+  std::vector<ObstacleState> out;
+  for (const auto& o : impl_->obstacles)
+    if (o.present) out.push_back({o.spec.id, o.position, o.spec.radius, o.spec.max_speed});
+  return out;
+}
+
+const std::vector<ObstacleSpec>& World::resolved_obstacles() const { return impl_->resolved; }
+
+WorldInfo World::info() const {
+  WorldInfo w;
+  w.map = impl_->problem.map;
+  w.walls = impl_->problem.walls;
+  w.border_wall_count = 4;
+  w.goal = impl_->problem.goal;
+  w.goal_tolerance = impl_->problem.reward.goal_tolerance;
+  w.robot_radius = impl_->robot.radius;
+  w.dt = impl_->problem.dt;
+  w.substeps = impl_->scenario.episode.substeps;
+  return w;
+}
+
+double World::clearance() const {
+  const Vec2 p = impl_->robot.position;
+  const double r = impl_->robot.radius;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : impl_->obstacles)
+    if (o.present) best = std::min(best, (o.position - p).norm() - r - o.spec.radius);
+  for (const Segment& w : impl_->problem.walls) best = std::min(best, distance_to_segment(w, p) - r);
+  return best;
+}
+
+}  // namespace vomcts

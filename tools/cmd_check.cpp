@@ -1,0 +1,34 @@
+// `vomcts check SCENARIO...`: validates scenario files (and places their
+// obstacles for the default seed, which catches unplaceable groups).
+#include <iostream>
+
+#include "core/error.hpp"
+#include "sim/scenario.hpp"
+#include "tools/commands.hpp"
+
+namespace vomcts::cli {
+
+void add_check_command(CLI::App& app, Action& chosen) {
+  auto* cmd = app.add_subcommand("check", "Validate scenario files");
+  static std::vector<std::string> files;
+  cmd->add_option("scenarios", files, "scenario YAML files")->required();
+  cmd->callback([&chosen] {
+    chosen = [] {
+      int bad = 0;
+      for (const std::string& f : files) {
+        try {
+          const Scenario s = load_scenario(f);
+          const auto obstacles = resolve_obstacles(s, s.episode.seed);
+          std::cout << f << ": ok (" << obstacles.size() << " obstacles, "
+                    << s.interior_walls.size() << " interior walls)\n";
+        } catch (const Error& e) {
+          std::cerr << "vomcts: error: " << e.what() << "\n";
+          ++bad;
+        }
+      }
+      return bad == 0 ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace vomcts::cli

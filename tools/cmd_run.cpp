@@ -1,0 +1,52 @@
+// `vomcts run SCENARIO`: one episode, a one-line summary, optionally a record.
+#include <iostream>
+
+#include "planners/registry.hpp"
+#include "sim/episode.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
+
+namespace vomcts::cli {
+
+namespace {
+struct RunArgs {
+  std::string scenario;
+  std::string planner;
+  std::vector<std::string> sets;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string out;
+  int max_steps = 0;
+};
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& chosen) {
+  static RunArgs args;
+  auto* cmd = app.add_subcommand("run", "Run one episode and print a one-line summary");
+  cmd->add_option("scenario", args.scenario, "scenario YAML file")->required();
+  cmd->add_option("--planner", args.planner, "planner name (see `vomcts planners`)");
+  cmd->add_option("--set", args.sets, "planner parameter, name=value (repeatable)");
+  cmd->add_option("--seed", args.seed, "episode seed (default: the scenario's)")
+      ->each([](const std::string&) { args.seed_given = true; });
+  cmd->add_option("--out", args.out, "write the episode record (JSON) here");
+  cmd->add_option("--max-steps", args.max_steps, "override the scenario's step limit")
+      ->check(CLI::Range(1, 10000000));
+  cmd->callback([&chosen] {
+    chosen = [] {
+      const Scenario scenario = load_scenario(args.scenario);
+      const PlannerChoice choice = choose_planner(scenario, args.planner, args.sets);
+      auto planner = make_planner(choice.name, choice.params);
+      RunOptions options;
+      options.planner_name = choice.name;
+      options.planner_params = choice.params;
+      options.seed = args.seed_given ? args.seed : scenario.episode.seed;
+      options.max_steps = args.max_steps;
+      const EpisodeRecord record = run_episode(scenario, *planner, options);
+      if (!args.out.empty()) write_record(record, args.out);
+      std::cout << one_line_summary(record) << "\n";
+      return 0;
+    };
+  });
+}
+
+}  // namespace vomcts::cli

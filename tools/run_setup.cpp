@@ -1,0 +1,62 @@
+#include "tools/run_setup.hpp"
+
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "planners/registry.hpp"
+
+namespace vomcts::cli {
+
+std::string default_planner_name() {
+  for (const PlannerInfo& p : planner_registry())
+    if (p.name == "mcts_vo_tree") return p.name;
+  return "straight";
+}
+
+PlannerChoice choose_planner(const Scenario& scenario, const std::string& requested,
+                             const std::vector<std::string>& assignments) {
+  PlannerChoice c;
+  c.name = !requested.empty()            ? requested
+           : !scenario.planner.name.empty() ? scenario.planner.name
+                                            : default_planner_name();
+  c.params = default_params(c.name);
+  if (scenario.planner.name == c.name) {
+    for (const auto& [k, v] : scenario.planner.params) {
+      try {
+        c.params.set(k, v);
+      } catch (const Error& e) {
+        throw Error(detail::concat(scenario.path, ": planner.params: ", e.what()));
+      }
+    }
+  }
+  for (const std::string& a : assignments) {
+    try {
+      c.params.set_assignment(a);
+    } catch (const Error& e) {
+      throw Error(detail::concat("--set ", a, ": ", e.what(), " (planner ", c.name, ")"));
+    }
+  }
+  return c;
+}
+
+std::string one_line_summary(const EpisodeRecord& r) {
+  const EpisodeSummary& s = r.summary;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s steps=%d return=%.4f plan_mean=%.3fms plan_max=%.3fms contacts=%d "
+                "min_clearance=%.3f hash=%s",
+                to_string(s.outcome), s.steps, s.discounted_return, 1e3 * s.mean_planning_time,
+                1e3 * s.max_planning_time, s.contacts, s.min_clearance, hash_hex(s.hash).c_str());
+  std::string line = buf;
+  if (s.collision) {
+    const ContactEvent& c = *s.collision;
+    std::snprintf(buf, sizeof buf, " hit=%s:%d at_step=%d t=%.2fs moving=%s", 
+                  c.kind == BodyKind::wall ? "wall" : "obstacle", c.body_id, c.step, c.time,
+                  c.robot_moving ? "yes" : "no");
+    line += buf;
+  }
+  if (s.warnings > 0) line += " warnings=" + std::to_string(s.warnings);
+  return r.planner + " " + line;
+}
+
+}  // namespace vomcts::cli
