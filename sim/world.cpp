@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "core/error.hpp"
 #include "sim/behaviours.hpp"
@@ -17,6 +18,9 @@ namespace {
 constexpr std::uintptr_t kRobotTag = 1;
 std::uintptr_t obstacle_tag(std::size_t index) { return 2 + 2 * index; }
 std::uintptr_t wall_tag(std::size_t index) { return 3 + 2 * index; }
+
+/// m of slack in the broad phase below, far more than float rounding.
+constexpr double kBroadPhaseMargin = 0.05;
 
 b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 
@@ -33,11 +37,18 @@ class ContactCollector final : public b2ContactListener {
   void BeginContact(b2Contact* c) override {
     const auto a = c->GetFixtureA()->GetUserData().pointer;
     const auto b = c->GetFixtureB()->GetUserData().pointer;
-    if (a == kRobotTag) begins.push_back({b, call});
-    else if (b == kRobotTag) begins.push_back({a, call});
+    if (a == kRobotTag) begins.push_back({b, call}), touching.insert(b);
+    else if (b == kRobotTag) begins.push_back({a, call}), touching.insert(a);
+  }
+  void EndContact(b2Contact* c) override {
+    const auto a = c->GetFixtureA()->GetUserData().pointer;
+    const auto b = c->GetFixtureB()->GetUserData().pointer;
+    if (a == kRobotTag) touching.erase(b);
+    else if (b == kRobotTag) touching.erase(a);
   }
   void PreSolve(b2Contact* c, const b2Manifold*) override { c->SetEnabled(false); }
   std::vector<Begin> begins;
+  std::set<std::uintptr_t> touching;  ///< bodies in touch with the robot now
   int call = 0;
 };
 
@@ -223,7 +234,18 @@ struct World::Impl {
       if ((o.target - o.position).norm() > o.spec.max_speed * dt * (1.0 + 1e-9) + 1e-12)
         result.warnings.push_back(detail::concat("obstacle ", o.spec.id, " moved faster than its max_speed ",
                                                  o.spec.max_speed, " m/s"));
-      o.body->SetLinearVelocity(to_b2((o.target - o.position) / dt));
+      // Conservative broad phase: an obstacle whose disc cannot reach the
+      // robot's within this step (both move straight, at known speeds) sleeps
+      // through the sub-steps and is moved to its step-end position afterwards.
+      // Box2D skips sleeping bodies in its solver, which keeps a macro-step cheap.
+      const double reach = robot.radius + o.spec.radius + std::abs(a.speed) * dt +
+                           (o.target - o.position).norm() + kBroadPhaseMargin;
+      if ((o.position - p0).squaredNorm() > reach * reach) {
+        o.body->SetAwake(false);
+      } else {
+        o.body->SetAwake(true);
+        o.body->SetLinearVelocity(to_b2((o.target - o.position) / dt));
+      }
     }
     robot_body->SetLinearVelocity(to_b2(v_robot));
 
@@ -274,7 +296,8 @@ struct World::Impl {
     } else if (overlap_obstacle || overlap_wall) {
       result.event = StepEvent::collision;
       result.ending = make_contact(overlap_obstacle ? *overlap_obstacle : *overlap_wall, S, v_robot, p0, p1, moving);
-      if (scenario.episode.collision == CollisionMode::contact)
+      const std::uintptr_t tag = overlap_obstacle ? *overlap_obstacle : *overlap_wall;
+      if (scenario.episode.collision == CollisionMode::contact && !collector.touching.count(tag))
         result.warnings.push_back("step-end overlap without a Box2D contact");
     } else if (out) {
       result.event = StepEvent::out_of_bounds;

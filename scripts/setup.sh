@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what vomcts needs on Debian bookworm (as root, or with sudo) and
+# builds it into build/. Idempotent: installs only what is missing and
+# rebuilds incrementally.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libbox2d-dev        # physics: world, bodies, contacts
+  libeigen3-dev       # geometry
+  libosmesa6-dev      # off-screen OpenGL (software)
+  libpng-dev          # PNG frames
+  libgif-dev          # animated GIF replays
+  libyaml-cpp-dev     # scenario files
+  libcli11-dev        # command line
+  libnlopt-cxx-dev    # NMPC solvers
+  libstb-dev          # stb_easy_font for text in frames
+  nlohmann-json3-dev  # records, sweep rows
+  googletest libgtest-dev libbenchmark-dev
+  gnuplot-nox         # sweep figures
+  clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+BUILD_DIR=${VOMCTS_BUILD_DIR:-build}
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${VOMCTS_CMAKE_ARGS:-} >/dev/null
+cmake --build "$BUILD_DIR" -j"$(nproc)"
