@@ -15,6 +15,10 @@
 #include "core/geometry.hpp"
 #include "core/reward.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace vomcts {
 
 /// Which check ends an episode on a collision.
@@ -133,6 +137,9 @@ Scenario load_scenario(const std::string& path);
 /// Same, from YAML text; `name_for_errors` stands in for the file name and
 /// relative playback paths resolve against `base_dir`.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
+                        const std::string& base_dir = ".");
+/// Same, from a parsed YAML document (sweeps merge overrides into one).
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& name_for_errors,
                         const std::string& base_dir = ".");
 
 /// Every obstacle of the scenario for this seed: explicit ones, then the

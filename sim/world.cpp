@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <set>
 
 #include "core/error.hpp"
@@ -324,8 +325,31 @@ struct World::Impl {
   }
 };
 
+namespace {
+
+/// Box2D 2.4 fills its static contact-function table on the first contact it
+/// creates, without a lock (b2Contact::Create). Worlds stepped on several
+/// threads (sweeps) would race on it, so the first World makes one contact
+/// under std::call_once: two overlapping discs, one Step.
+void initialise_box2d_statics() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World w(b2Vec2(0.0f, 0.0f));
+    b2CircleShape disc;
+    disc.m_radius = 1.0f;
+    for (int i = 0; i < 2; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      w.CreateBody(&def)->CreateFixture(&disc, 1.0f);
+    }
+    w.Step(0.01f, 1, 1);
+  });
+}
+
+}  // namespace
+
 World::World(const Scenario& scenario, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(scenario, seed)) {}
+    : impl_((initialise_box2d_statics(), std::make_unique<Impl>(scenario, seed))) {}
 World::~World() = default;
 
 const ProblemSpec& World::problem() const { return impl_->problem; }

@@ -15,5 +15,8 @@ using Registrar = void (*)(CLI::App& app, Action& chosen);
 void add_planners_command(CLI::App& app, Action& chosen);
 void add_check_command(CLI::App& app, Action& chosen);
 void add_run_command(CLI::App& app, Action& chosen);
+void add_sweep_command(CLI::App& app, Action& chosen);
+void add_merge_command(CLI::App& app, Action& chosen);
+void add_report_command(CLI::App& app, Action& chosen);
 
 }  // namespace vomcts::cli

@@ -1,0 +1,232 @@
+#include "sweep/figures.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/error.hpp"
+#include "sim/atomic_file.hpp"
+
+extern char** environ;
+
+namespace vomcts {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs `gnuplot args...` (found on PATH); returns its exit status, or -1
+/// when it could not be started. Output is silenced when `quiet`.
+int run_gnuplot(const std::vector<std::string>& args, bool quiet) {
+  std::vector<std::string> argv_s = {"gnuplot"};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The paper's colours where it names them (blue MCTS, orange MCTS_VO2, red
+/// MCTS_VO_ROLLOUT, green MCTS_VO_TREE); the rest of the same palette after.
+std::string colour_for(const std::string& planner_name, int fallback_index) {
+  static const std::map<std::string, std::string> paper = {
+      {"mcts", "#1f77b4"},       {"mcts_vo2", "#ff7f0e"}, {"mcts_vo_tree", "#2ca02c"},
+      {"mcts_vo_rollout", "#d62728"}, {"vo_planner", "#9467bd"}, {"dwa", "#8c564b"},
+      {"nmpc", "#e377c2"},       {"nmpc_reference", "#e377c2"}};
+  static const char* others[] = {"#7f7f7f", "#bcbd22", "#17becf", "#1f77b4", "#ff7f0e",
+                                 "#2ca02c", "#d62728", "#9467bd"};
+  const auto it = paper.find(planner_name);
+  return it != paper.end() ? it->second : others[fallback_index % 8];
+}
+
+std::string quoted(const std::string& s) {
+  VOMCTS_CHECK(s.find('\'') == std::string::npos && s.find('\n') == std::string::npos,
+               "figure path or title '", s, "' may not contain quotes or newlines");
+  return "'" + s + "'";
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+struct Series {
+  std::string label;
+  std::string colour;
+  bool flat = false;  ///< no x: drawn as a horizontal line over the x range
+  std::string data;   ///< data file path
+};
+
+/// Columns: 1 x, 2 success, 3 collision (moving), 4 return mean, 5 return std,
+/// 6 plan mean (s), 7 plan std (s), 8 plan median (s), 9 any collision.
+std::string data_line(double x, const GroupSummary& g) {
+  auto f = [](double v) { return std::isfinite(v) ? num(v) : std::string("0"); };
+  return num(x) + " " + f(g.rate(g.successes)) + " " + f(g.rate(g.collisions_moving)) + " " +
+         f(g.discounted_return.mean) + " " + f(g.discounted_return.std) + " " +
+         f(g.plan_time_mean) + " " + f(g.plan_time_std) + " " + f(g.plan_time_median) + " " +
+         f(g.rate(g.collisions_any)) + "\n";
+}
+
+}  // namespace
+
+void require_gnuplot() {
+  const int rc = run_gnuplot({"-e", "set terminal pngcairo"}, true);
+  if (rc == 0) return;
+  throw Error(rc < 0 ? "gnuplot not found on PATH: the report draws its figures with it. Install it "
+                       "with `sudo apt-get install gnuplot-nox` (Debian/Ubuntu; scripts/setup.sh "
+                       "does), or pass --no-figures for summary.csv only"
+                     : "gnuplot runs but lacks the pngcairo terminal: install `gnuplot-nox` "
+                       "(Debian/Ubuntu), or pass --no-figures for summary.csv only");
+}
+
+std::vector<FigureSet> figure_sets(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
+  if (!info.report.figures.empty()) return info.report.figures;
+  FigureSet all{"all", info.name.empty() ? "all planners" : info.name, {}};
+  for (const PlannerLabel& p : info.planners) all.planners.push_back(p.label);
+  for (const GroupSummary& g : groups)
+    if (std::find(all.planners.begin(), all.planners.end(), g.planner) == all.planners.end())
+      all.planners.push_back(g.planner);
+  return {all};
+}
+
+std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, const SweepInfo& info,
+                                      const std::string& dir) {
+  std::vector<std::string> scenarios = info.scenarios;
+  for (const GroupSummary& g : groups)
+    if (std::find(scenarios.begin(), scenarios.end(), g.scenario) == scenarios.end())
+      scenarios.push_back(g.scenario);
+  const std::vector<FigureSet> sets = figure_sets(groups, info);
+  const std::string x_label = info.report.x_label.empty() ? "x" : info.report.x_label;
+  std::vector<std::string> pngs;
+
+  for (const std::string& scenario : scenarios) {
+    const fs::path sdir = fs::absolute(fs::path(dir) / scenario);
+    fs::create_directories(sdir / "data");
+    for (const FigureSet& set : sets) {
+      // The x range and ticks come from the swept planners of this set.
+      std::set<double> xs;
+      for (const GroupSummary& g : groups)
+        if (g.scenario == scenario && g.x &&
+            std::find(set.planners.begin(), set.planners.end(), g.planner) != set.planners.end())
+          xs.insert(*g.x);
+      const bool log_x = info.report.x_log && !xs.empty() && *xs.begin() > 0;
+      const double x_lo = xs.empty() ? 0.0 : *xs.begin();
+      const double x_hi = xs.empty() ? 1.0 : (xs.size() == 1 ? x_lo + 1.0 : *xs.rbegin());
+
+      std::vector<Series> series;
+      for (std::size_t k = 0; k < set.planners.size(); ++k) {
+        std::vector<const GroupSummary*> mine;
+        for (const GroupSummary& g : groups)
+          if (g.scenario == scenario && g.planner == set.planners[k]) mine.push_back(&g);
+        if (mine.empty()) continue;
+        Series s;
+        s.label = set.planners[k];
+        s.colour = colour_for(mine.front()->planner_name, static_cast<int>(k));
+        s.flat = std::none_of(mine.begin(), mine.end(), [](const GroupSummary* g) { return g->x.has_value(); });
+        std::string text;
+        if (s.flat) {
+          // One group (or the first) drawn flat, like the paper's baselines.
+          text = data_line(x_lo, *mine.front()) + data_line(x_hi, *mine.front());
+        } else {
+          std::vector<const GroupSummary*> swept;
+          for (const GroupSummary* g : mine)
+            if (g->x) swept.push_back(g);
+          std::sort(swept.begin(), swept.end(),
+                    [](const GroupSummary* a, const GroupSummary* b) { return *a->x < *b->x; });
+          for (const GroupSummary* g : swept) text += data_line(*g->x, *g);
+        }
+        s.data = (sdir / "data" / (set.name + "_" + s.label + ".dat")).string();
+        write_file_atomically(s.data, "# x success collision return_mean return_std plan_mean "
+                                      "plan_std plan_median any_collision\n" + text);
+        series.push_back(std::move(s));
+      }
+      if (series.empty()) continue;
+
+      std::string gp;
+      gp += "set terminal pngcairo size 720,480 font 'DejaVu Sans,11' linewidth 1.5\n";
+      gp += "set grid lc rgb '#dddddd'\nset key outside right top\nset border 3\nset tics nomirror\n";
+      gp += "set xlabel " + quoted(x_label) + "\n";
+      gp += log_x ? "set logscale x\n" : "unset logscale x\n";
+      gp += "set xrange [" + num(log_x ? x_lo / 1.15 : x_lo) + ":" + num(log_x ? x_hi * 1.15 : x_hi) + "]\n";
+      if (!xs.empty() && xs.size() <= 12) {
+        std::string tics;
+        for (double x : xs) tics += (tics.empty() ? "" : ", ") + num(x);
+        gp += "set xtics (" + tics + ")\n";
+      }
+      gp += "set style fill transparent solid 0.15 noborder\n";
+      struct Panel {
+        const char* metric;
+        const char* title;
+        const char* column;  // gnuplot using-expression for the line
+        const char* band;    // lower:upper, or nullptr
+        bool log_y;
+        const char* yrange;
+      };
+      const Panel panels[] = {
+          {"collision", "collision rate (robot moving)", "3", nullptr, false, "[0:1.02]"},
+          {"return", "discounted return (mean +- std)", "4", "($4-$5):($4+$5)", false, "[*:*]"},
+          {"success", "success rate", "2", nullptr, false, "[0:1.02]"},
+          {"time", "planning time per step, s (mean +- std)", "($6>0?$6:1/0)",
+           "($6-$7>$6/20?$6-$7:$6/20):($6+$7)", true, "[*:*]"}};
+      std::vector<std::pair<std::string, std::string>> renames;
+      for (const Panel& p : panels) {
+        const std::string png = (sdir / (set.name + "_" + p.metric + ".png")).string();
+        const std::string tmp = png + ".tmp";
+        renames.emplace_back(tmp, png);
+        gp += "\nset output " + quoted(tmp) + "\n";
+        gp += "set title " + quoted(set.title + ": " + p.title) + "\n";
+        gp += std::string("set yrange ") + p.yrange + "\n";
+        gp += p.log_y ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '%g'\n";
+        std::string plot;
+        for (const Series& s : series) {
+          const std::string c = "lc rgb '" + s.colour + "'";
+          if (p.band)
+            plot += (plot.empty() ? "" : ", \\\n     ") + quoted(s.data) + " using 1:" + p.band +
+                    " with filledcurves " + c + " notitle";
+        }
+        for (const Series& s : series) {
+          const std::string c = "lc rgb '" + s.colour + "'";
+          const std::string style = s.flat ? " with lines dt 2 lw 2 " : " with linespoints pt 7 ps 0.8 lw 2 ";
+          plot += (plot.empty() ? "" : ", \\\n     ") + quoted(s.data) + " using 1:" + p.column +
+                  style + c + " title " + quoted(s.label);
+        }
+        gp += "plot " + plot + "\n";
+      }
+      gp += "set output\n";
+      const std::string script = (sdir / (set.name + ".gp")).string();
+      write_file_atomically(script, gp);
+      const int rc = run_gnuplot({script}, false);
+      VOMCTS_CHECK(rc == 0, "gnuplot failed on ", script, " (exit ", rc, ")");
+      for (const auto& [tmp, png] : renames) {
+        fs::rename(tmp, png);
+        pngs.push_back(png);
+      }
+    }
+  }
+  return pngs;
+}
+
+}  // namespace vomcts

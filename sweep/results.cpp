@@ -1,0 +1,159 @@
+#include "sweep/results.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "sim/atomic_file.hpp"
+
+namespace vomcts {
+
+nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
+                           const std::string& record_file) {
+  using nlohmann::json;
+  const EpisodeSummary& s = record.summary;
+  json row;
+  row["key"] = cell.key;
+  row["config"] = cell.config;
+  row["scenario"] = cell.scenario;
+  row["planner"] = cell.planner;
+  row["planner_name"] = cell.planner_name;
+  row["grid"] = cell.grid;
+  row["params"] = cell.params.values();
+  row["seed"] = cell.seed;
+  row["outcome"] = to_string(s.outcome);
+  row["steps"] = s.steps;
+  row["discounted_return"] = s.discounted_return;
+  row["undiscounted_return"] = s.undiscounted_return;
+  row["collided_while_moving"] = s.collided_while_moving;
+  row["any_collision"] = s.any_collision;
+  if (s.collision) {
+    const ContactEvent& c = *s.collision;
+    row["collision"] = {{"body", c.kind == BodyKind::wall ? "wall" : "obstacle"},
+                        {"body_id", c.body_id},
+                        {"step", c.step},
+                        {"time", c.time},
+                        {"robot_moving", c.robot_moving},
+                        {"missed_by_step_end", c.missed_by_step_end}};
+  } else {
+    row["collision"] = nullptr;
+  }
+  row["contacts"] = s.contacts;
+  row["contacts_missed_by_step_end"] = s.contacts_missed_by_step_end;
+  row["path_length"] = s.path_length;
+  row["min_clearance"] = s.min_clearance;
+  row["mean_planning_time"] = s.mean_planning_time;
+  row["max_planning_time"] = s.max_planning_time;
+  json ns = json::array();
+  for (const StepRecord& st : record.steps) ns.push_back(std::llround(st.planning_time * 1e9));
+  row["planning_ns"] = ns;
+  row["warnings"] = s.warnings;
+  row["hash"] = hash_hex(s.hash);
+  row["version"] = record.version;
+  if (!record_file.empty()) row["record"] = record_file;
+  return row;
+}
+
+RowsFile parse_rows(const std::string& text, const std::string& name) {
+  RowsFile f;
+  std::size_t begin = 0;
+  int line = 0;
+  while (begin < text.size()) {
+    ++line;
+    const std::size_t nl = text.find('\n', begin);
+    const bool complete = nl != std::string::npos;
+    const std::size_t end = complete ? nl : text.size();
+    const bool last = !complete || nl + 1 == text.size();
+    nlohmann::json row = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(begin),
+                                               text.begin() + static_cast<std::ptrdiff_t>(end),
+                                               nullptr, false);
+    const bool valid = complete && row.is_object() && row.contains("key") && row["key"].is_string();
+    if (!valid) {
+      if (last) {
+        f.torn_tail = true;
+        break;
+      }
+      throw Error(detail::concat(name, ":", line,
+                                 ": not a sweep row (a JSON object with a \"key\"); the file is "
+                                 "damaged: move it away or repair that line"));
+    }
+    f.rows.push_back(std::move(row));
+    f.lines.push_back(line);
+    begin = end + 1;
+    f.valid_bytes = begin;
+  }
+  return f;
+}
+
+RowsFile read_rows(const std::string& path) {
+  if (!std::filesystem::exists(path)) return {};
+  return parse_rows(read_text_file(path, std::size_t{4} << 30), path);
+}
+
+RowAppender::RowAppender(const std::string& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  VOMCTS_CHECK(fd_ >= 0, path, ": cannot open for appending: ", std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw Error(detail::concat(path, ": another vomcts process is writing this folder (the file "
+                                     "is locked); wait for it or choose another --out"));
+  }
+  try {
+    existing_ = read_rows(path);
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
+  if (existing_.torn_tail && ::ftruncate(fd_, static_cast<off_t>(existing_.valid_bytes)) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    throw Error(detail::concat(path, ": cannot cut off the torn last line: ", std::strerror(err)));
+  }
+}
+
+RowAppender::~RowAppender() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+void RowAppender::write_all(const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    VOMCTS_CHECK(n > 0, path_, ": write failed: ", std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void RowAppender::append(const nlohmann::json& row) {
+  const std::string line = row.dump() + "\n";
+  const std::lock_guard<std::mutex> lock(mutex_);
+  write_all(line);
+}
+
+void RowAppender::append_torn_and_exit(const nlohmann::json& row) {
+  const std::string line = row.dump() + "\n";
+  const std::lock_guard<std::mutex> lock(mutex_);
+  write_all(line.substr(0, line.size() / 2));
+  std::_Exit(137);
+}
+
+std::vector<nlohmann::json> comparable_rows(std::vector<nlohmann::json> rows) {
+  for (nlohmann::json& r : rows)
+    for (const char* f : {"mean_planning_time", "max_planning_time", "planning_ns", "version", "record"})
+      r.erase(f);
+  std::sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a["key"].get<std::string>() < b["key"].get<std::string>();
+  });
+  return rows;
+}
+
+}  // namespace vomcts

@@ -1,0 +1,72 @@
+#pragma once
+// DIR/episodes.jsonl: one JSON object per finished episode, one line each
+// (docs/experiments.md lists the fields). Lines are appended with a single
+// write(2) each, so a killed sweep leaves at most its last line torn; readers
+// detect that (no newline, or not JSON) and resume redoes that cell.
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/record.hpp"
+#include "sweep/spec.hpp"
+
+namespace vomcts {
+
+inline constexpr const char* kEpisodesFile = "episodes.jsonl";
+inline constexpr const char* kSweepInfoFile = "sweep.json";
+
+/// The row for a finished episode: the cell (key, config, labels, grid,
+/// params, seed), the record's summary, per-step planning times in ns, and
+/// the record file (relative to the output folder) when records are kept.
+nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
+                           const std::string& record_file);
+
+/// The rows of an episodes.jsonl file.
+struct RowsFile {
+  std::vector<nlohmann::json> rows;
+  std::vector<int> lines;        ///< 1-based line number of each row
+  std::uintmax_t valid_bytes = 0;  ///< length of the prefix of whole, valid lines
+  bool torn_tail = false;        ///< the last line was cut short (killed mid-write)
+};
+
+/// Parses episodes.jsonl text. A last line without its newline, or that is
+/// not a JSON object with a "key", is a torn tail (flagged, left out); a bad
+/// line anywhere else throws vomcts::Error naming `name:line`.
+RowsFile parse_rows(const std::string& text, const std::string& name);
+/// Reads `path`; a missing file has no rows.
+RowsFile read_rows(const std::string& path);
+
+/// Appends rows to episodes.jsonl from any thread. While open it holds an
+/// exclusive lock on the file, so two sweeps never write one folder; opening
+/// cuts off a torn tail, so the next line starts clean.
+class RowAppender {
+ public:
+  explicit RowAppender(const std::string& path);
+  ~RowAppender();
+  RowAppender(const RowAppender&) = delete;
+  RowAppender& operator=(const RowAppender&) = delete;
+
+  /// The rows found on opening (torn tail already removed).
+  const RowsFile& existing() const { return existing_; }
+  /// Appends one line (one write(2)); throws vomcts::Error on an I/O error.
+  void append(const nlohmann::json& row);
+  /// Test hook standing in for kill -9 mid-write: writes the first half of
+  /// the row's line and ends the process at once (exit code 137).
+  [[noreturn]] void append_torn_and_exit(const nlohmann::json& row);
+
+ private:
+  void write_all(const std::string& bytes);
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+  RowsFile existing_;
+};
+
+/// Rows sorted by key, each with the fields that vary between identical runs
+/// (timings, version, record path) removed: what "the same results" means.
+std::vector<nlohmann::json> comparable_rows(std::vector<nlohmann::json> rows);
+
+}  // namespace vomcts

@@ -1,0 +1,223 @@
+#include "sweep/runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/error.hpp"
+#include "planners/registry.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/episode.hpp"
+#include "sweep/results.hpp"
+
+namespace vomcts {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+/// done/total, episodes per second and ETA on one terminal line, redrawn at
+/// most 5 times a second. Silent unless enabled (stderr is a terminal).
+class Progress {
+ public:
+  Progress(bool enabled, int total, int already)
+      : enabled_(enabled), total_(total), done_(already), start_(Clock::now()) {
+    draw(true);
+  }
+  void tick() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    ++ran_;
+    draw(done_ == total_);
+  }
+  void finish() {
+    if (enabled_ && drawn_) std::fputc('\n', stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void draw(bool force) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    drawn_ = true;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? ran_ / elapsed : 0.0;
+    const double eta = rate > 0 ? (total_ - done_) / rate : -1.0;
+    const int width = 30;
+    const int filled = total_ > 0 ? width * done_ / total_ : width;
+    std::fprintf(stderr, "\r[%s%s] %d/%d %5.1f%%  %.2f eps/s  ETA %s   ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done_, total_,
+                 total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, format_duration(eta).c_str());
+    std::fflush(stderr);
+  }
+  bool enabled_;
+  int total_;
+  int done_;
+  int ran_ = 0;
+  bool drawn_ = false;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+  std::mutex mutex_;
+};
+
+/// Record file name for a key: its separators become safe characters.
+std::string record_file_for(const std::string& key) {
+  std::string name = key;
+  std::replace(name.begin(), name.end(), '/', '~');
+  std::replace(name.begin(), name.end(), ',', '+');
+  return "records/" + name + ".json";
+}
+
+}  // namespace
+
+std::string sweep_info_json(const Sweep& sweep) {
+  nlohmann::json planners = nlohmann::json::array();
+  for (const PlannerLabel& p : sweep.planners)
+    planners.push_back({{"label", p.label}, {"planner", p.planner_name}, {"has_x", p.has_x}});
+  nlohmann::json figures = nlohmann::json::array();
+  for (const FigureSet& f : sweep.report.figures)
+    figures.push_back({{"name", f.name}, {"title", f.title}, {"planners", f.planners}});
+  const nlohmann::json info = {
+      {"name", sweep.name},
+      {"description", sweep.description},
+      {"spec", sweep.path},
+      {"scenarios", sweep.scenario_names},
+      {"planners", planners},
+      {"cells", sweep.cells.size()},
+      {"report",
+       {{"x", sweep.report.x},
+        {"x_label", sweep.report.x_label},
+        {"x_log", sweep.report.x_log},
+        {"figures", figures}}}};
+  return info.dump(2) + "\n";
+}
+
+SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
+  VOMCTS_CHECK(!options.out_dir.empty(), "sweep: no output folder given");
+  const auto start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  VOMCTS_CHECK(!ec && fs::is_directory(options.out_dir), options.out_dir,
+               ": cannot create the output folder: ", ec.message());
+  if (sweep.keep_records) fs::create_directories(fs::path(options.out_dir) / "records");
+
+  const std::vector<Cell> cells =
+      shard_cells(sweep.cells, options.shard_index, options.shard_count);
+  RowAppender out((fs::path(options.out_dir) / kEpisodesFile).string());
+
+  SweepStats stats;
+  stats.cells = static_cast<int>(cells.size());
+  stats.torn_tail_redone = out.existing().torn_tail;
+  std::map<std::string, const Cell*> by_key;
+  for (const Cell& c : cells) by_key[c.key] = &c;
+  std::map<std::string, std::string> all_keys;  // every cell of the spec, for stale rows
+  for (const Cell& c : sweep.cells) all_keys[c.key] = c.config;
+  std::set<std::string> done;
+  const RowsFile& existing = out.existing();
+  for (std::size_t i = 0; i < existing.rows.size(); ++i) {
+    const nlohmann::json& row = existing.rows[i];
+    const std::string key = row["key"].get<std::string>();
+    const auto it = all_keys.find(key);
+    if (it == all_keys.end()) {
+      ++stats.stale_rows;
+      continue;
+    }
+    const std::string config = row.value("config", std::string());
+    VOMCTS_CHECK(config == it->second, options.out_dir, "/", kEpisodesFile, ":", existing.lines[i],
+                 ": cell ", key, " was run with other settings (config ", config,
+                 ", the spec now gives ", it->second,
+                 "): use another --out folder, or remove that folder's episodes.jsonl");
+    VOMCTS_CHECK(done.insert(key).second, options.out_dir, "/", kEpisodesFile, ":",
+                 existing.lines[i], ": cell ", key, " appears twice");
+  }
+
+  write_file_atomically((fs::path(options.out_dir) / kSweepInfoFile).string(),
+                        sweep_info_json(sweep));
+
+  // Seed-major order keeps the mix of planners (and the ETA) steady; results
+  // do not depend on it.
+  std::vector<const Cell*> pending;
+  for (const Cell& c : cells) {
+    if (done.count(c.key)) ++stats.already_done;
+    else pending.push_back(&c);
+  }
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const Cell* a, const Cell* b) { return a->seed_index < b->seed_index; });
+
+  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::max(1, std::min(jobs, static_cast<int>(pending.size())));
+  Progress progress(options.progress && ::isatty(STDERR_FILENO), stats.cells, stats.already_done);
+  std::atomic<std::size_t> next{0};
+  std::atomic<long> written{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+
+  auto worker = [&] {
+    while (!failed.load()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= pending.size()) return;
+      const Cell& cell = *pending[i];
+      try {
+        auto planner = make_planner(cell.planner_name, cell.params);
+        RunOptions ro;
+        ro.planner_name = cell.planner_name;
+        ro.planner_params = cell.params;
+        ro.seed = cell.seed;
+        ro.max_steps = cell.max_steps;
+        ro.keep_steps = true;  // per-step planning times go into the row
+        const EpisodeRecord record = run_episode(*cell.world, *planner, ro);
+        std::string record_file;
+        if (sweep.keep_records) {
+          record_file = record_file_for(cell.key);
+          write_record(record, (fs::path(options.out_dir) / record_file).string());
+        }
+        const nlohmann::json row = episode_row(cell, record, record_file);
+        if (options.test_abort_after >= 0 && written.fetch_add(1) >= options.test_abort_after)
+          out.append_torn_and_exit(row);
+        out.append(row);
+        progress.tick();
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failed.exchange(true))
+          failure = std::make_exception_ptr(Error(detail::concat(
+              "cell ", cell.key, ": ", e.what(), "\n  rerun it alone: ", rerun_command(cell))));
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  progress.finish();
+  if (failure) std::rethrow_exception(failure);
+  stats.ran = static_cast<int>(pending.size());
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace vomcts

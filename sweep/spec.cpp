@@ -1,0 +1,523 @@
+#include "sweep/spec.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <regex>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/rng.hpp"
+#include "planners/registry.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/record.hpp"
+#include "sim/yaml_reader.hpp"
+
+namespace vomcts {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& base, const std::string& file) {
+  const fs::path p(file);
+  return p.is_absolute() ? file : (fs::path(base) / p).lexically_normal().string();
+}
+
+/// Names that go into keys and file names: no separators, no spaces.
+bool is_plain_name(const std::string& s) {
+  static const std::regex ok("[A-Za-z0-9_.+-]+");
+  return std::regex_match(s, ok);
+}
+
+/// "{seed}" or "{seed:0N}" (zero-padded to N digits) replaced by `seed`.
+std::string expand_seed(const std::string& pattern, std::uint64_t seed) {
+  static const std::regex field(R"(\{seed(?::0?([0-9]+))?\})");
+  std::string out;
+  auto it = std::sregex_iterator(pattern.begin(), pattern.end(), field);
+  std::size_t last = 0;
+  for (; it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out += pattern.substr(last, static_cast<std::size_t>(m.position()) - last);
+    std::string digits = std::to_string(seed);
+    if (m[1].matched) {
+      const std::size_t width = std::stoul(m[1].str());
+      if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+    }
+    out += digits;
+    last = static_cast<std::size_t>(m.position() + m.length());
+  }
+  return out + pattern.substr(last);
+}
+
+/// Reads `seeds:` (a list of integers, or {from, to} inclusive, or {from, count}).
+std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& n,
+                                      const std::string& field) {
+  std::vector<std::uint64_t> seeds;
+  constexpr long kMax = 1L << 62;
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      long v = 0;
+      const std::string f = field + "[" + std::to_string(i) + "]";
+      if (!n[i].IsScalar() || !YAML::convert<long>::decode(n[i], v))
+        r.fail(n[i], f, "expected a non-negative integer seed");
+      if (v < 0 || v > kMax) r.fail(n[i], f, detail::concat(v, " is out of range [0, 2^62]"));
+      seeds.push_back(static_cast<std::uint64_t>(v));
+    }
+  } else if (n.IsMap()) {
+    r.check_keys(n, field, {"from", "to", "count"});
+    const long from = r.integer(n, "from", field, 0, 0, kMax);
+    if (n["to"].IsDefined() == n["count"].IsDefined())
+      r.fail(n, field, "give exactly one of to (inclusive) or count");
+    const long to = n["to"].IsDefined() ? r.integer(n, "to", field, 0, from, kMax)
+                                        : from + r.integer(n, "count", field, 0, 1, 10000000) - 1;
+    for (long s = from; s <= to; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+  } else {
+    r.fail(n, field, "expected a list of seeds or {from: A, to: B} / {from: A, count: N}");
+  }
+  if (seeds.empty()) r.fail(n, field, "no seeds");
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t s : seeds)
+    if (!seen.insert(s).second) r.fail(n, field, detail::concat("seed ", s, " listed twice"));
+  return seeds;
+}
+
+struct PlannerEntry {
+  PlannerLabel label;
+  YAML::Node node;
+  std::string field;
+  Params params;  ///< defaults plus `params:`
+  std::vector<std::pair<std::string, std::vector<std::string>>> grid;  ///< spec order
+  std::vector<std::uint64_t> seeds;
+  int max_steps = 0;
+};
+
+PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::string& field,
+                          const std::vector<std::uint64_t>& default_seeds) {
+  PlannerEntry e;
+  e.node = n;
+  e.field = field;
+  if (n.IsScalar()) {
+    e.label.planner_name = n.Scalar();
+  } else {
+    r.check_keys(n, field, {"name", "label", "params", "grid", "seeds", "max_steps"});
+    e.label.planner_name = r.text(r.required(n, "name", field), field + ".name");
+  }
+  const YAML::Node at_name = n.IsScalar() ? n : n["name"];
+  const YAML::Node m = n.IsMap() ? n : YAML::Node(YAML::NodeType::Map);
+  try {
+    e.params = default_params(e.label.planner_name);
+  } catch (const Error& err) {
+    r.fail(at_name, field + ".name", err.what());
+  }
+  e.label.label = r.text(m, "label", field, e.label.planner_name);
+  if (!is_plain_name(e.label.label))
+    r.fail(m["label"].IsDefined() ? m["label"] : at_name, field + ".label",
+           "'" + e.label.label + "' must be letters, digits and _ . + - only (it names files)");
+  if (const YAML::Node p = m["params"]; p.IsDefined()) {
+    r.require_map(p, field + ".params");
+    for (const auto& kv : p) {
+      const std::string f = field + ".params." + kv.first.Scalar();
+      try {
+        e.params.set(kv.first.Scalar(), r.text(kv.second, f));
+      } catch (const Error& err) {
+        r.fail(kv.second, f, err.what());
+      }
+    }
+  }
+  if (const YAML::Node g = m["grid"]; g.IsDefined()) {
+    r.require_map(g, field + ".grid");
+    for (const auto& kv : g) {
+      const std::string name = kv.first.Scalar();
+      const std::string f = field + ".grid." + name;
+      if (m["params"].IsDefined() && m["params"][name].IsDefined())
+        r.fail(kv.first, f, "set in both params and grid");
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        r.fail(kv.second, f, "expected a non-empty list of values");
+      std::vector<std::string> values;
+      Params probe = e.params;
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        const std::string fi = f + "[" + std::to_string(i) + "]";
+        const std::string v = r.text(kv.second[i], fi);
+        if (v.find_first_of("/,= ") != std::string::npos)
+          r.fail(kv.second[i], fi, "grid values may not contain '/', ',', '=' or spaces");
+        try {
+          probe.set(name, v);
+        } catch (const Error& err) {
+          r.fail(kv.second[i], fi, err.what());
+        }
+        if (std::find(values.begin(), values.end(), v) != values.end())
+          r.fail(kv.second[i], fi, "'" + v + "' listed twice");
+        values.push_back(v);
+      }
+      e.grid.emplace_back(name, std::move(values));
+    }
+  }
+  e.seeds = m["seeds"].IsDefined() ? read_seeds(r, m["seeds"], field + ".seeds") : default_seeds;
+  e.max_steps = static_cast<int>(r.integer(m, "max_steps", field, 0, 0, 10000000));
+  return e;
+}
+
+/// Every combination of the grid, last parameter fastest.
+std::vector<std::map<std::string, std::string>> grid_points(const PlannerEntry& e) {
+  std::vector<std::map<std::string, std::string>> points(1);
+  for (const auto& [name, values] : e.grid) {
+    std::vector<std::map<std::string, std::string>> next;
+    for (const auto& p : points)
+      for (const std::string& v : values) {
+        auto q = p;
+        q[name] = v;
+        next.push_back(std::move(q));
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+std::string grid_text(const PlannerEntry& e, const std::map<std::string, std::string>& point) {
+  std::string out;
+  for (const auto& [name, values] : e.grid) out += (out.empty() ? "" : ",") + name + "=" + point.at(name);
+  return out.empty() ? "-" : out;
+}
+
+/// Merges `over` into `base` (maps key by key, anything else replaced).
+/// Nodes of `over` are shared, never changed: recursion only descends into
+/// maps of `base`, and a map `base` lacks is built fresh. Relative playback
+/// paths of obstacle entries are made absolute against `over_dir`.
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& over_dir, bool root) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    if (root && key == "obstacles" && kv.second.IsSequence()) {
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (const YAML::Node& entry : kv.second) {
+        if (entry.IsMap() && entry["playback"].IsScalar()) {
+          YAML::Node copy(YAML::NodeType::Map);
+          for (const auto& f : entry) copy[f.first.Scalar()] = f.second;
+          copy["playback"] = resolve(over_dir, entry["playback"].Scalar());
+          list.push_back(copy);
+        } else {
+          list.push_back(entry);
+        }
+      }
+      base[key] = list;
+    } else if (kv.second.IsMap()) {
+      if (!base[key].IsMap()) base[key] = YAML::Node(YAML::NodeType::Map);
+      merge_into(base[key], kv.second, over_dir, false);
+    } else {
+      base[key] = kv.second;
+    }
+  }
+}
+
+void hash_playback(Fnv1a64& h, const Scenario& s) {
+  std::set<const PlaybackData*> seen;
+  for (const ObstacleSpec& o : s.obstacles) {
+    const PlaybackData* d = o.behaviour.playback.get();
+    if (!d || !seen.insert(d).second) continue;
+    for (const auto& [id, track] : d->positions) {
+      h.add_i64(id);
+      for (const Vec2& p : track) {
+        h.add_double(p.x());
+        h.add_double(p.y());
+      }
+    }
+  }
+}
+
+/// One scenario entry's scenario for one seed (playback) or for all seeds.
+struct Variant {
+  std::shared_ptr<const Scenario> scenario;
+  std::uint64_t content_hash = 0;
+  bool overridden = false;  ///< differs from the scenario file as written
+};
+
+class SpecLoader {
+ public:
+  SpecLoader(const std::string& name, const std::string& base) : r_(name), name_(name), base_(base) {}
+
+  Sweep load(const YAML::Node& root) {
+    Sweep sw;
+    sw.path = name_;
+    if (!root.IsDefined() || root.IsNull()) r_.fail(root, "(file)", "empty sweep spec");
+    r_.check_keys(root, "", {"name", "description", "scenarios", "planners", "seeds", "overrides",
+                             "records", "report"});
+    sw.name = r_.text(root, "name", "", fs::path(name_).stem().string());
+    sw.description = r_.text(root, "description", "", "");
+    sw.keep_records = r_.boolean(root, "records", "", false);
+    const std::vector<std::uint64_t> seeds =
+        read_seeds(r_, r_.required(root, "seeds", ""), "seeds");
+    if (const YAML::Node o = root["overrides"]; o.IsDefined()) {
+      r_.require_map(o, "overrides");
+      global_overrides_ = o;
+    }
+
+    const YAML::Node pl = r_.required(root, "planners", "");
+    if (!pl.IsSequence() || pl.size() == 0) r_.fail(pl, "planners", "expected a non-empty list");
+    std::vector<PlannerEntry> planners;
+    std::set<std::string> labels;
+    for (std::size_t j = 0; j < pl.size(); ++j) {
+      planners.push_back(read_planner(r_, pl[j], "planners[" + std::to_string(j) + "]", seeds));
+      if (!labels.insert(planners.back().label.label).second)
+        r_.fail(pl[j], "planners[" + std::to_string(j) + "]",
+                "label '" + planners.back().label.label +
+                    "' used twice (give each entry its own `label:`)");
+    }
+    read_report(root["report"], planners, sw.report);
+    for (PlannerEntry& p : planners) {
+      for (const auto& [name, values] : p.grid) p.label.has_x = p.label.has_x || name == sw.report.x;
+      sw.planners.push_back(p.label);
+    }
+    std::set<std::uint64_t> all_seeds;
+    for (const PlannerEntry& p : planners) all_seeds.insert(p.seeds.begin(), p.seeds.end());
+
+    const YAML::Node sc = r_.required(root, "scenarios", "");
+    if (!sc.IsSequence() || sc.size() == 0) r_.fail(sc, "scenarios", "expected a non-empty list");
+    std::set<std::string> scenario_names;
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      const std::string field = "scenarios[" + std::to_string(i) + "]";
+      ScenarioEntry entry = read_scenario_entry(sc[i], field);
+      if (!scenario_names.insert(entry.name).second)
+        r_.fail(sc[i], field, "scenario name '" + entry.name + "' used twice (give it a `name:`)");
+      sw.scenario_names.push_back(entry.name);
+      const std::map<std::uint64_t, Variant> variants = build_variants(entry, all_seeds, sw.notes);
+      for (const PlannerEntry& p : planners) add_cells(entry, p, variants, sw.cells);
+    }
+    return sw;
+  }
+
+ private:
+  struct ScenarioEntry {
+    YAML::Node node;
+    std::string field;
+    std::string name;
+    std::string file;       ///< resolved
+    std::optional<YAML::Node> overrides;
+    std::string playback;   ///< resolved pattern, "" when none
+    bool skip_missing = false;
+  };
+
+  ScenarioEntry read_scenario_entry(const YAML::Node& n, const std::string& field) {
+    ScenarioEntry e;
+    e.node = n;
+    e.field = field;
+    const YAML::Node m = n.IsMap() ? n : YAML::Node(YAML::NodeType::Map);
+    if (n.IsMap()) r_.check_keys(n, field, {"file", "name", "overrides", "playback", "if_missing"});
+    // (A YAML::Node is a handle: assigning to one rewrites the node it refers to.)
+    const YAML::Node at_file = n.IsMap() ? r_.required(n, "file", field) : n;
+    e.file = resolve(base_, r_.text(at_file, n.IsMap() ? field + ".file" : field));
+    if (!fs::is_regular_file(e.file)) r_.fail(at_file, field, "scenario file " + e.file + " not found");
+    e.name = r_.text(m, "name", field, fs::path(e.file).stem().string());
+    if (!is_plain_name(e.name))
+      r_.fail(m["name"].IsDefined() ? m["name"] : n, field + ".name",
+              "'" + e.name + "' must be letters, digits and _ . + - only (it names files)");
+    if (const YAML::Node o = m["overrides"]; o.IsDefined()) {
+      r_.require_map(o, field + ".overrides");
+      e.overrides = o;
+    }
+    if (m["playback"].IsDefined()) {
+      const std::string pattern = r_.text(m["playback"], field + ".playback");
+      if (pattern.find("{seed") == std::string::npos)
+        r_.fail(m["playback"], field + ".playback",
+                "the file pattern needs {seed} (or {seed:02}): one obstacle file per seed");
+      e.playback = resolve(base_, pattern);
+    }
+    e.skip_missing = r_.choice(m, "if_missing", field, "error", {"error", "skip"}) == "skip";
+    if (m["if_missing"].IsDefined() && e.playback.empty())
+      r_.fail(m["if_missing"], field + ".if_missing", "only meaningful with playback");
+    return e;
+  }
+
+  /// The scenario file's document with the spec's and the entry's overrides
+  /// (and, for playback, the seed's obstacle file) merged in.
+  Variant build_variant(const ScenarioEntry& e, const std::string* playback_file) {
+    const std::string scenario_dir = fs::path(e.file).parent_path().string();
+    YAML::Node doc = load_yaml(read_text_file(e.file, 64u << 20), e.file);
+    const bool overridden = global_overrides_ || e.overrides || playback_file != nullptr;
+    if (global_overrides_) merge_into(doc, *global_overrides_, base_, true);
+    if (e.overrides) merge_into(doc, *e.overrides, base_, true);
+    if (playback_file) {
+      YAML::Node entry(YAML::NodeType::Map);
+      entry["playback"] = *playback_file;
+      YAML::Node list(YAML::NodeType::Sequence);
+      list.push_back(entry);
+      doc["obstacles"] = list;
+    }
+    Scenario s;
+    try {
+      s = parse_scenario_node(doc, e.file, scenario_dir.empty() ? "." : scenario_dir);
+    } catch (const Error& err) {
+      if (!overridden) throw;
+      // Point at the override when it alone is wrong (its marks are in this spec).
+      for (const std::optional<YAML::Node>& o : {global_overrides_, e.overrides})
+        if (o) parse_scenario_node(*o, name_, base_);
+      r_.fail(e.node, e.field,
+              std::string("the scenario with the spec's overrides is not valid: ") + err.what());
+    }
+    s.path = e.file;
+    Fnv1a64 h;
+    for (const char c : yaml_to_json(doc).dump()) h.add_u64(static_cast<unsigned char>(c));
+    hash_playback(h, s);
+    Variant v;
+    v.content_hash = h.value();
+    v.scenario = std::make_shared<const Scenario>(std::move(s));
+    v.overridden = overridden;
+    return v;
+  }
+
+  /// Seed -> scenario. Without playback every seed shares one variant (key 0
+  /// stands for all); with playback each seed gets its own obstacle file.
+  std::map<std::uint64_t, Variant> build_variants(const ScenarioEntry& e,
+                                                  const std::set<std::uint64_t>& seeds,
+                                                  std::vector<std::string>& notes) {
+    std::map<std::uint64_t, Variant> out;
+    if (e.playback.empty()) {
+      const Variant v = build_variant(e, nullptr);
+      for (std::uint64_t s : seeds) out[s] = v;
+      return out;
+    }
+    std::vector<std::uint64_t> missing;
+    for (std::uint64_t s : seeds) {
+      const std::string file = expand_seed(e.playback, s);
+      if (!fs::is_regular_file(file)) {
+        if (!e.skip_missing)
+          r_.fail(e.node["playback"], e.field + ".playback",
+                  detail::concat("obstacle file ", file, " (seed ", s, ") not found"));
+        missing.push_back(s);
+        continue;
+      }
+      out[s] = build_variant(e, &file);
+    }
+    if (!missing.empty())
+      notes.push_back(detail::concat(
+          name_, ": ", e.field, " (", e.name, "): ", missing.size(), " of ", seeds.size(),
+          " obstacle files not found (first: ", expand_seed(e.playback, missing.front()),
+          "): their cells are skipped"));
+    return out;
+  }
+
+  void add_cells(const ScenarioEntry& e, const PlannerEntry& p,
+                 const std::map<std::uint64_t, Variant>& variants, std::vector<Cell>& cells) {
+    for (const auto& point : grid_points(p)) {
+      Params params = p.params;
+      for (const auto& [k, v] : point) params.set(k, v);
+      const std::string prefix = e.name + "/" + p.label.label + "/" + grid_text(p, point) + "/";
+      for (std::size_t i = 0; i < p.seeds.size(); ++i) {
+        const auto it = variants.find(p.seeds[i]);
+        if (it == variants.end()) continue;  // playback file absent: noted, skipped
+        Cell c;
+        c.key = prefix + std::to_string(p.seeds[i]);
+        c.scenario = e.name;
+        c.planner = p.label.label;
+        c.planner_name = p.label.planner_name;
+        c.params = params;
+        c.grid = point;
+        c.seed = p.seeds[i];
+        c.seed_index = static_cast<int>(i);
+        c.max_steps = p.max_steps;
+        c.world = it->second.scenario;
+        c.overridden = it->second.overridden;
+        Fnv1a64 h;
+        h.add_u64(it->second.content_hash);
+        h.add_u64(hash_name(c.planner_name));
+        for (const auto& [k, v] : params.values()) {
+          h.add_u64(hash_name(k));
+          h.add_u64(hash_name(v));
+        }
+        h.add_i64(c.max_steps);
+        c.config = hash_hex(h.value());
+        cells.push_back(std::move(c));
+      }
+    }
+  }
+
+  void read_report(const YAML::Node& n, const std::vector<PlannerEntry>& planners,
+                   ReportSpec& rep) {
+    std::set<std::string> grid_keys;
+    for (const PlannerEntry& p : planners)
+      for (const auto& [name, values] : p.grid) grid_keys.insert(name);
+    const YAML::Node m = n.IsDefined() ? n : YAML::Node(YAML::NodeType::Map);
+    if (n.IsDefined()) r_.check_keys(n, "report", {"x", "x_label", "x_log", "figures"});
+    rep.x = r_.text(m, "x", "report", grid_keys.size() == 1 ? *grid_keys.begin() : "");
+    if (!rep.x.empty() && !grid_keys.count(rep.x))
+      r_.fail(m["x"], "report.x", "'" + rep.x + "' is not a grid parameter of any planner");
+    rep.x_label = r_.text(m, "x_label", "report", rep.x);
+    rep.x_log = r_.boolean(m, "x_log", "report", true);
+    if (const YAML::Node f = m["figures"]; f.IsDefined()) {
+      if (!f.IsSequence()) r_.fail(f, "report.figures", "expected a list of figure sets");
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        const std::string field = "report.figures[" + std::to_string(i) + "]";
+        r_.check_keys(f[i], field, {"name", "title", "planners"});
+        FigureSet set;
+        set.name = r_.text(r_.required(f[i], "name", field), field + ".name");
+        if (!is_plain_name(set.name))
+          r_.fail(f[i]["name"], field + ".name", "letters, digits and _ . + - only");
+        set.title = r_.text(f[i], "title", field, set.name);
+        const YAML::Node list = r_.required(f[i], "planners", field);
+        if (!list.IsSequence() || list.size() == 0)
+          r_.fail(list, field + ".planners", "expected a non-empty list of planner labels");
+        for (std::size_t k = 0; k < list.size(); ++k) {
+          const std::string label = r_.text(list[k], field + ".planners[" + std::to_string(k) + "]");
+          const bool known = std::any_of(planners.begin(), planners.end(), [&](const PlannerEntry& p) {
+            return p.label.label == label;
+          });
+          if (!known) r_.fail(list[k], field + ".planners", "no planner entry is labelled '" + label + "'");
+          set.planners.push_back(label);
+        }
+        for (const FigureSet& other : rep.figures)
+          if (other.name == set.name) r_.fail(f[i]["name"], field + ".name", "used twice");
+        rep.figures.push_back(std::move(set));
+      }
+    }
+  }
+
+  YamlReader r_;
+  std::string name_;
+  std::string base_;
+  std::optional<YAML::Node> global_overrides_;
+};
+
+}  // namespace
+
+Sweep parse_sweep(const std::string& yaml_text, const std::string& name_for_errors,
+                  const std::string& base_dir) {
+  const YAML::Node root = load_yaml(yaml_text, name_for_errors);
+  return with_yaml_errors(name_for_errors, [&] { return SpecLoader(name_for_errors, base_dir).load(root); });
+}
+
+Sweep load_sweep(const std::string& path) {
+  const std::string base = fs::path(path).parent_path().string();
+  return parse_sweep(read_text_file(path, 16u << 20), path, base.empty() ? "." : base);
+}
+
+std::vector<Cell> shard_cells(const std::vector<Cell>& cells, int index, int count) {
+  VOMCTS_CHECK(count >= 1 && index >= 1 && index <= count, "shard ", index, "/", count,
+               ": expected 1 <= i <= N");
+  std::vector<Cell> out;
+  for (std::size_t j = static_cast<std::size_t>(index - 1); j < cells.size();
+       j += static_cast<std::size_t>(count))
+    out.push_back(cells[j]);
+  return out;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto i = slash == std::string::npos ? std::nullopt : parse_integer(text.substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : parse_integer(text.substr(slash + 1));
+  VOMCTS_CHECK(i && n && *n >= 1 && *n <= 1000000 && *i >= 1 && *i <= *n, "--shard '", text,
+               "': expected i/N with 1 <= i <= N (e.g. 1/4)");
+  return {static_cast<int>(*i), static_cast<int>(*n)};
+}
+
+std::string rerun_command(const Cell& c) {
+  std::string cmd = "vomcts run " + c.world->path + " --planner " + c.planner_name;
+  const Params defaults = default_params(c.planner_name);
+  for (const auto& [k, v] : c.params.values())
+    if (defaults.values().at(k) != v) cmd += " --set " + k + "=" + v;
+  cmd += " --seed " + std::to_string(c.seed);
+  if (c.max_steps > 0) cmd += " --max-steps " + std::to_string(c.max_steps);
+  if (c.overridden) cmd += "  (plus the spec's scenario overrides, which this command lacks)";
+  return cmd;
+}
+
+}  // namespace vomcts

@@ -1,0 +1,84 @@
+#pragma once
+// A sweep spec (docs/experiments.md): scenarios x planners (with parameter
+// grids) x seeds, loaded from YAML and expanded into cells. A cell is one
+// episode, named by a key built from what it runs, never from its position:
+// the key decides resume, sharding and grouping, and the episode seed is the
+// cell's seed value itself, so every planner meets the same obstacle sets.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "sim/scenario.hpp"
+
+namespace vomcts {
+
+/// One episode of a sweep.
+struct Cell {
+  std::string key;           ///< "scenario/planner/k=v,k=v/seed": unique, stable
+  std::string scenario;      ///< the scenario entry's name
+  std::string planner;       ///< the planner entry's label (tables, figures)
+  std::string planner_name;  ///< registry name
+  Params params;             ///< every parameter, defaults filled in
+  std::map<std::string, std::string> grid;  ///< the values the grid chose for this cell
+  std::uint64_t seed = 0;    ///< episode seed (= the listed seed)
+  int seed_index = 0;        ///< position in its seed list (for scheduling only)
+  int max_steps = 0;         ///< 0: the scenario's
+  std::shared_ptr<const Scenario> world;  ///< scenario with overrides (and playback) applied
+  bool overridden = false;   ///< the spec changed the scenario file's content for this cell
+  std::string config;        ///< 16 hex digits over everything besides the key that decides the result
+};
+
+/// A figure set of the report: which planner labels it draws.
+struct FigureSet {
+  std::string name;                   ///< file-name prefix, e.g. "comparison"
+  std::string title;                  ///< e.g. "Figure 3: comparison"
+  std::vector<std::string> planners;  ///< labels, drawing order
+};
+
+struct ReportSpec {
+  std::string x;                 ///< grid parameter on the x axis ("" : none)
+  std::string x_label;           ///< axis title
+  bool x_log = true;             ///< log-scaled x axis
+  std::vector<FigureSet> figures;  ///< empty: one set with every planner
+};
+
+/// A planner entry of the spec, as listed (for reports).
+struct PlannerLabel {
+  std::string label;
+  std::string planner_name;
+  bool has_x = false;  ///< its grid sweeps the report's x parameter
+};
+
+struct Sweep {
+  std::string path;         ///< the spec file
+  std::string name;
+  std::string description;
+  bool keep_records = false;  ///< write DIR/records/<key>.json per episode
+  std::vector<std::string> scenario_names;  ///< in spec order
+  std::vector<PlannerLabel> planners;       ///< in spec order
+  ReportSpec report;
+  std::vector<Cell> cells;  ///< spec order: scenario, planner, grid (last key fastest), seed
+  std::vector<std::string> notes;  ///< e.g. cells skipped because a playback file is absent
+};
+
+/// Loads and expands a spec; throws vomcts::Error as "file:line:col: field: what".
+/// Paths in it resolve against the spec's folder.
+Sweep load_sweep(const std::string& path);
+/// Same from text; `name_for_errors` names it and `base_dir` anchors its paths.
+Sweep parse_sweep(const std::string& yaml_text, const std::string& name_for_errors,
+                  const std::string& base_dir);
+
+/// The cells of shard `index` (1-based) of `count`: every count-th cell in
+/// spec order, starting at index - 1. Deterministic for a given spec.
+std::vector<Cell> shard_cells(const std::vector<Cell>& cells, int index, int count);
+
+/// "i/N" -> (i, N), 1 <= i <= N; throws vomcts::Error otherwise.
+std::pair<int, int> parse_shard(const std::string& text);
+
+/// The shell command that reruns one cell alone (for error messages).
+std::string rerun_command(const Cell& cell);
+
+}  // namespace vomcts
