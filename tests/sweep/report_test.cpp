@@ -1,0 +1,86 @@
+// `vomcts report`: summary.csv and PNG figures from a sweep folder, and a
+// clear message (with no partial output) when gnuplot is missing.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "sweep/figures.hpp"
+#include "sweep/runner.hpp"
+#include "sweep_fixture.hpp"
+
+namespace vomcts {
+namespace {
+
+using test::ScratchDir;
+namespace fs = std::filesystem;
+
+/// Output and exit status of a shell command.
+std::pair<std::string, int> shell(const std::string& cmd) {
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((cmd + " 2>&1").c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p.get())) out += buf;
+  const int rc = pclose(p.release());
+  return {out, WIFEXITED(rc) ? WEXITSTATUS(rc) : -1};
+}
+
+void make_sweep(const std::string& dir, const std::string& extra = "") {
+  SweepOptions o;
+  o.out_dir = dir;
+  o.jobs = 2;
+  o.progress = false;
+  run_sweep(parse_sweep(test::tiny_spec() + extra, "tiny.yaml", "."), o);
+}
+
+bool is_png(const std::string& path) {
+  const std::string head = read_text_file(path).substr(0, 8);
+  return head == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+TEST(Report, WithoutGnuplotSaysHowToInstallItAndWritesNothing) {
+  ScratchDir dir("nognuplot");
+  make_sweep(dir / "out");
+  const auto [out, rc] = shell("PATH=/nonexistent " + std::string(VOMCTS_BINARY) + " report " + dir / "out");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("gnuplot"), std::string::npos) << out;
+  EXPECT_NE(out.find("apt-get install gnuplot-nox"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out/summary.csv"));
+  // --no-figures needs no gnuplot.
+  const auto [out2, rc2] =
+      shell("PATH=/nonexistent " + std::string(VOMCTS_BINARY) + " report --no-figures " + dir / "out");
+  EXPECT_EQ(rc2, 0) << out2;
+  EXPECT_TRUE(fs::exists(dir / "out/summary.csv"));
+}
+
+TEST(Report, DrawsEveryFigureSetAsPng) {
+  if (shell("gnuplot --version").second != 0) GTEST_SKIP() << "gnuplot not installed";
+  ScratchDir dir("figures");
+  make_sweep(dir / "out",
+             "report:\n  figures:\n    - {name: moving, planners: [straight]}\n"
+             "    - {name: still, title: Standing, planners: [stop_long, stop]}\n");
+  const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report " + dir / "out");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("| paper | straight |"), std::string::npos) << out;  // the printed table
+  for (const char* set : {"moving", "still"})
+    for (const char* metric : {"collision", "return", "success", "time"}) {
+      const std::string png = dir / ("out/figures/paper/" + std::string(set) + "_" + metric + ".png");
+      ASSERT_TRUE(fs::exists(png)) << png;
+      EXPECT_TRUE(is_png(png)) << png;
+      EXPECT_GT(fs::file_size(png), 2000u) << png;
+      EXPECT_LT(fs::file_size(png), 200000u) << png;
+      EXPECT_FALSE(fs::exists(png + ".tmp"));
+    }
+  // The data behind the lines: baselines flat over the x range.
+  EXPECT_TRUE(fs::exists(dir / "out/figures/paper/data/still_stop.dat"));
+  EXPECT_TRUE(fs::exists(dir / "out/figures/paper/still.gp"));
+}
+
+TEST(Report, MissingFolderIsAClearError) {
+  const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report --no-figures /nonexistent/dir");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("/nonexistent/dir/episodes.jsonl: not found"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace vomcts

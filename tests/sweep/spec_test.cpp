@@ -1,0 +1,195 @@
+// Sweep specs: expansion into cells (keys, grids, seeds, overrides, playback),
+// sharding, and errors that name file:line:col and the field.
+#include "sweep/spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/error.hpp"
+#include "sweep_fixture.hpp"
+
+namespace vomcts {
+namespace {
+
+using test::paper_scenario;
+
+Sweep parse(const std::string& yaml) { return parse_sweep(yaml, "spec.yaml", "."); }
+
+TEST(SweepSpec, ExpandsScenariosPlannersGridsAndSeedsInSpecOrder) {
+  const Sweep s = parse(test::tiny_spec());
+  ASSERT_EQ(s.cells.size(), 12u);  // (2 grid points + 1 + 1) x 3 seeds
+  EXPECT_EQ(s.cells[0].key, "paper/straight/slow_down=true/3");
+  EXPECT_EQ(s.cells[1].key, "paper/straight/slow_down=true/1");
+  EXPECT_EQ(s.cells[3].key, "paper/straight/slow_down=false/3");
+  EXPECT_EQ(s.cells[6].key, "paper/stop_long/-/3");
+  EXPECT_EQ(s.cells[11].key, "paper/stop/-/2");
+  EXPECT_EQ(s.cells[3].params.text("slow_down"), "false");
+  EXPECT_EQ(s.cells[3].grid.at("slow_down"), "false");
+  EXPECT_EQ(s.cells[6].max_steps, 40);
+  EXPECT_EQ(s.cells[1].seed, 1u);
+  EXPECT_EQ(s.cells[1].seed_index, 1);
+  std::set<std::string> keys;
+  for (const Cell& c : s.cells) EXPECT_TRUE(keys.insert(c.key).second) << c.key;
+  // One scenario object serves every cell of an entry without playback.
+  EXPECT_EQ(s.cells[0].world.get(), s.cells[11].world.get());
+  EXPECT_EQ(s.report.x, "slow_down");  // the only grid parameter
+}
+
+TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
+  const Sweep a = parse(test::tiny_spec());
+  const Sweep b = parse(test::tiny_spec());
+  for (std::size_t i = 0; i < a.cells.size(); ++i) EXPECT_EQ(a.cells[i].config, b.cells[i].config);
+  // The same planner and seed with other parameters or step limits: other configs.
+  EXPECT_NE(a.cells[0].config, a.cells[3].config);
+  EXPECT_NE(a.cells[6].config, a.cells[9].config);
+  // Seeds are part of the key, not of the config.
+  EXPECT_EQ(a.cells[0].config, a.cells[1].config);
+  // An override changes the scenario and so the config.
+  const Sweep c = parse(test::tiny_spec() + "overrides: {episode: {collision: step_end}}\n");
+  EXPECT_NE(a.cells[0].config, c.cells[0].config);
+  EXPECT_EQ(c.cells[0].world->episode.collision, CollisionMode::step_end);
+  EXPECT_EQ(a.cells[0].world->episode.collision, CollisionMode::contact);
+}
+
+TEST(SweepSpec, SeedForms) {
+  const std::string head = "scenarios: [" + paper_scenario() + "]\nplanners: [stop]\n";
+  EXPECT_EQ(parse(head + "seeds: {from: 5, count: 3}\n").cells.back().seed, 7u);
+  EXPECT_EQ(parse(head + "seeds: {from: 5, to: 9}\n").cells.size(), 5u);
+  EXPECT_EQ(parse(head + "seeds: [9, 4]\n").cells[1].seed, 4u);
+  // A planner entry may run on its own seeds (the reference ran NMPC on 3).
+  const Sweep s = parse("scenarios: [" + paper_scenario() +
+                        "]\nseeds: {from: 0, count: 10}\nplanners:\n  - stop\n  - {name: straight, "
+                        "seeds: [0, 1]}\n");
+  EXPECT_EQ(s.cells.size(), 12u);
+}
+
+TEST(SweepSpec, GridIsACartesianProductLastKeyFastest) {
+  // straight has one parameter; a two-key grid needs two parameters, so use the
+  // same key twice through two entries and check the product on one key.
+  const Sweep s = parse("scenarios: [" + paper_scenario() +
+                        "]\nseeds: [1]\nplanners:\n  - {name: straight, grid: {slow_down: [false, "
+                        "true]}}\n");
+  ASSERT_EQ(s.cells.size(), 2u);
+  EXPECT_EQ(s.cells[0].grid.at("slow_down"), "false");
+  EXPECT_EQ(s.cells[1].grid.at("slow_down"), "true");
+}
+
+TEST(SweepSpec, ScenarioOverridesMergeIntoTheFile) {
+  const Sweep s = parse("scenarios:\n  - file: " + paper_scenario() +
+                        "\n    name: lagged\n    overrides: {episode: {sensing_latency: 1}, robot: "
+                        "{max_speed: 0.25}}\nseeds: [1]\nplanners: [stop]\n");
+  const Scenario& sc = *s.cells[0].world;
+  EXPECT_EQ(s.cells[0].scenario, "lagged");
+  EXPECT_EQ(sc.episode.sensing_latency, 1);
+  EXPECT_DOUBLE_EQ(sc.robot.max_speed, 0.25);
+  // Everything the override leaves alone is the file's.
+  EXPECT_EQ(sc.groups.size(), 1u);
+  EXPECT_EQ(sc.groups[0].count, 40);
+  EXPECT_DOUBLE_EQ(sc.robot.min_speed, -0.1);
+  EXPECT_TRUE(s.cells[0].overridden);
+}
+
+TEST(SweepSpec, PlaybackGivesEachSeedItsFileAndSkipsAbsentOnes) {
+  test::ScratchDir dir("playback");
+  // Two tiny trajectory files for seeds 0 and 1; seed 2 has none.
+  test::write_text(dir / "obs_00.csv", "step,id,x,y\n0,0,5,5\n1,0,5.1,5\n");
+  test::write_text(dir / "obs_01.csv", "step,id,x,y\n0,0,6,6\n1,0,6.1,6\n0,1,3,7\n");
+  const std::string spec = "scenarios:\n  - file: " + paper_scenario() +
+                           "\n    playback: obs_{seed:02}.csv\n    if_missing: skip\n    overrides: "
+                           "{episode: {collision: step_end}}\nseeds: [0, 1, 2]\nplanners: [stop]\n";
+  const Sweep s = parse_sweep(spec, "spec.yaml", dir.path().string());
+  ASSERT_EQ(s.cells.size(), 2u);
+  EXPECT_EQ(s.cells[0].world->obstacles.size(), 1u);
+  EXPECT_EQ(s.cells[1].world->obstacles.size(), 2u);
+  EXPECT_TRUE(s.cells[0].world->groups.empty());  // the file's generated obstacles are replaced
+  EXPECT_EQ(s.cells[0].world->episode.collision, CollisionMode::step_end);
+  EXPECT_NE(s.cells[0].config, s.cells[1].config);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_NE(s.notes[0].find("1 of 3 obstacle files not found"), std::string::npos) << s.notes[0];
+  EXPECT_NE(s.notes[0].find("obs_02.csv"), std::string::npos) << s.notes[0];
+  // Without if_missing: skip an absent file is an error naming it.
+  std::string strict = spec;
+  strict.replace(strict.find("    if_missing: skip\n"), 21, "");
+  try {
+    parse_sweep(strict, "spec.yaml", dir.path().string());
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("spec.yaml:3:15: scenarios[0].playback"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("obs_02.csv"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepSpec, ShardsPartitionTheCellsDeterministically) {
+  const Sweep s = parse(test::tiny_spec());
+  std::multiset<std::string> seen;
+  for (int i = 1; i <= 5; ++i)
+    for (const Cell& c : shard_cells(s.cells, i, 5)) seen.insert(c.key);
+  ASSERT_EQ(seen.size(), s.cells.size());
+  for (const Cell& c : s.cells) EXPECT_EQ(seen.count(c.key), 1u) << c.key;
+  EXPECT_EQ(shard_cells(s.cells, 2, 5)[0].key, s.cells[1].key);
+  EXPECT_EQ(shard_cells(s.cells, 2, 5)[1].key, s.cells[6].key);
+  EXPECT_EQ(parse_shard("3/8"), std::make_pair(3, 8));
+  for (const char* bad : {"0/4", "5/4", "1", "a/b", "1/0", "-1/3"})
+    EXPECT_THROW(parse_shard(bad), Error) << bad;
+}
+
+struct BadSpec {
+  const char* yaml;  // after "scenarios: [paper.yaml]\n" when prefixed
+  bool prefixed;
+  const char* where;  // "line:col: field" the message must contain
+  const char* what;
+};
+
+class BadSweepSpec : public testing::TestWithParam<BadSpec> {};
+
+TEST_P(BadSweepSpec, ErrorNamesFileLineColumnAndField) {
+  const BadSpec& c = GetParam();
+  const std::string yaml = (c.prefixed ? "scenarios: [" + paper_scenario() + "]\n" : "") + c.yaml;
+  try {
+    parse(yaml);
+    FAIL() << "expected an error for:\n" << yaml;
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(std::string("spec.yaml:") + c.where), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.what), std::string::npos) << msg;
+  }
+}
+
+const BadSpec kBadSpecs[] = {
+    {"seeds: [1]\nplanners: [nosuch]\n", true, "3:12: planners[0].name", "unknown planner 'nosuch'"},
+    {"seeds: [1]\nplanners:\n  - {name: straight, grid: {slow_down: [true, maybe]}}\n", true,
+     "4:47: planners[0].grid.slow_down[1]", "not true or false"},
+    {"seeds: [1]\nplanners:\n  - {name: straight, grid: {speed: [1]}}\n", true,
+     "4:37: planners[0].grid.speed[0]", "unknown parameter 'speed'"},
+    {"seeds: [1]\nplanners:\n  - {name: straight, params: {slow_down: 3}}\n", true,
+     "4:42: planners[0].params.slow_down", "not true or false"},
+    {"seeds: [1]\nplanners:\n  - {name: straight, grid: {slow_down: []}}\n", true,
+     "4:40: planners[0].grid.slow_down", "non-empty list"},
+    {"seeds: [1, 1]\nplanners: [stop]\n", true, "2:8: seeds", "seed 1 listed twice"},
+    {"seeds: {from: 3}\nplanners: [stop]\n", true, "2:8: seeds", "exactly one of to"},
+    {"seeds: [-2]\nplanners: [stop]\n", true, "2:9: seeds[0]", "out of range"},
+    {"planners: [stop]\n", true, "1:1: seeds", "missing"},
+    {"seeds: [1]\nplanners: [stop, stop]\n", true, "3:18: planners[1]", "label 'stop' used twice"},
+    {"seeds: [1]\nplaners: [stop]\n", true, "3:1: planers", "unknown key"},
+    {"seeds: [1]\nplanners: [stop]\nreport: {x: simulations}\n", true, "4:13: report.x",
+     "not a grid parameter"},
+    {"seeds: [1]\nplanners: [stop]\nreport: {figures: [{name: f, planners: [mcts]}]}\n", true,
+     "4:41: report.figures[0].planners", "no planner entry is labelled 'mcts'"},
+    {"scenarios: [nosuch.yaml]\nseeds: [1]\nplanners: [stop]\n", false, "1:13: scenarios[0]",
+     "not found"},
+    {"seeds: [1]\nplanners: [stop]\noverrides: {episode: {collision: sometimes}}\n", true,
+     "4:34: episode.collision", "not one of contact | step_end"},
+    {"seeds: [1]\nplanners: [stop]\noverrides: {robot: {start: [20, 20]}}\n", true,
+     "4:28: robot.start", "not inside the map"},
+    {"seeds: [1]\nplanners: [{name: stop, label: a/b}]\n", true, "3:32: planners[0].label",
+     "letters, digits"},
+    {"seeds: [1\nplanners: [stop]\n", true, "3:9: (syntax)", "end of sequence"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Malformed, BadSweepSpec, testing::ValuesIn(kBadSpecs),
+                         [](const auto& info) { return "case" + std::to_string(info.index); });
+
+}  // namespace
+}  // namespace vomcts
