@@ -2,5 +2,5 @@
 # The only target that links Box2D.
 file(GLOB VOMCTS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sim STATIC ${VOMCTS_SIM_SOURCES})
-target_link_libraries(sim PUBLIC core nlohmann_json::nlohmann_json
-                      PRIVATE box2d::box2d yaml-cpp vomcts_warnings)
+target_link_libraries(sim PUBLIC core nlohmann_json::nlohmann_json yaml-cpp
+                      PRIVATE box2d::box2d vomcts_warnings)
