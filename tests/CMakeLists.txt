@@ -24,3 +24,6 @@ if(VOMCTS_BUILD_RENDER)
   vomcts_test_binary(render render sim)
 endif()
 vomcts_test_binary(tools sim planners)
+
+# The link lines keep Box2D out of core and planners; this keeps its headers out too.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
