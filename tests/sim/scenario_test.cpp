@@ -76,16 +76,19 @@ INSTANTIATE_TEST_SUITE_P(Malformed, BadScenario, testing::ValuesIn(kBad),
                          [](const auto& info) { return "case" + std::to_string(info.index); });
 
 TEST(Scenario, EveryShippedFileLoads) {
-  int n = 0;
+  int n = 0, skipped = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(VOMCTS_SOURCE_DIR) + "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     if (e.path().filename().string().rfind("playback", 0) == 0 &&
-        !std::filesystem::exists(std::string(VOMCTS_SOURCE_DIR) + "/../shared/paper/obstacles"))
+        !std::filesystem::exists(std::string(VOMCTS_SOURCE_DIR) + "/../shared/paper/obstacles")) {
+      ++skipped;  // needs the paper folder beside the project
       continue;
+    }
     EXPECT_NO_THROW(resolve_obstacles(load_scenario(e.path().string()), 1)) << e.path();
     ++n;
   }
-  EXPECT_GE(n, 6);
+  EXPECT_GE(n + skipped, 6);
+  EXPECT_GE(n, 5);
 }
 
 TEST(Scenario, PaperPresetFollowsTheCode) {
