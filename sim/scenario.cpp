@@ -1,5 +1,7 @@
 #include "sim/scenario.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -36,7 +38,6 @@ std::vector<Segment> Scenario::all_walls() const {
 }
 
 namespace {
-
 
 BehaviourSpec read_behaviour(const YamlReader& r, const YAML::Node& n, const std::string& field,
                              const Bounds& map) {
@@ -198,7 +199,6 @@ void read_obstacles(const YamlReader& r, const YAML::Node& list, Scenario& s, co
   }
   // Group ids follow the explicit ones; resolve_obstacles() assigns them.
 }
-
 
 Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::string& base) {
   Scenario s;

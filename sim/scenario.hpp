@@ -140,7 +140,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name_fo
                         const std::string& base_dir = ".");
 /// Same, from a parsed YAML document (sweeps merge overrides into one).
 Scenario parse_scenario_node(const YAML::Node& root, const std::string& name_for_errors,
-                        const std::string& base_dir = ".");
+                             const std::string& base_dir = ".");
 
 /// Every obstacle of the scenario for this seed: explicit ones, then the
 /// groups placed with the stream derive_seed(seed, "placement").

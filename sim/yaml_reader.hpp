@@ -1,8 +1,8 @@
 #pragma once
-// Typed, range-checked reading of YAML with errors as
-// "file:line:col: field: what is wrong", shared by every YAML format vomcts
-// reads (scenarios, sweep specs). Include it only from .cpp files of targets
-// that link yaml-cpp.
+// Typed, range-checked reading of YAML nodes with errors that name the place:
+// "file:line:col: field: what is wrong". Shared by every YAML format vomcts
+// reads (scenarios, expectations, sweep specs). Header-only on purpose: it is
+// small and templates nothing heavy.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>

@@ -74,7 +74,9 @@ TEST(SweepRunner, RowsCarryTheCellAndTheEpisode) {
     EXPECT_EQ(r["hash"].get<std::string>().size(), 16u);
     EXPECT_TRUE(r.contains("params") && r.contains("grid") && r.contains("config"));
     EXPECT_FALSE(r.contains("record"));
-    if (r["planner"] == "stop") EXPECT_LE(r["steps"].get<int>(), 10);
+    if (r["planner"] == "stop") {
+      EXPECT_LE(r["steps"].get<int>(), 10);
+    }
   }
 }
 
