@@ -81,13 +81,15 @@ struct Series {
 };
 
 /// Columns: 1 x, 2 success, 3 collision (moving), 4 return mean, 5 return std,
-/// 6 plan mean (s), 7 plan std (s), 8 plan median (s), 9 any collision.
+/// 6 plan mean (s), 7 plan std (s), 8 plan median (s), 9 any collision,
+/// 10-11 success Wilson 95% interval, 12-13 collision Wilson 95% interval.
 std::string data_line(double x, const GroupSummary& g) {
   auto f = [](double v) { return std::isfinite(v) ? num(v) : std::string("0"); };
   return num(x) + " " + f(g.rate(g.successes)) + " " + f(g.rate(g.collisions_moving)) + " " +
          f(g.discounted_return.mean) + " " + f(g.discounted_return.std) + " " +
          f(g.plan_time_mean) + " " + f(g.plan_time_std) + " " + f(g.plan_time_median) + " " +
-         f(g.rate(g.collisions_any)) + "\n";
+         f(g.rate(g.collisions_any)) + " " + f(g.success_ci.first) + " " + f(g.success_ci.second) +
+         " " + f(g.collision_ci.first) + " " + f(g.collision_ci.second) + "\n";
 }
 
 }  // namespace
@@ -160,14 +162,16 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         }
         s.data = (sdir / "data" / (set.name + "_" + s.label + ".dat")).string();
         write_file_atomically(s.data, "# x success collision return_mean return_std plan_mean "
-                                      "plan_std plan_median any_collision\n" + text);
+                                      "plan_std plan_median any_collision success_lo success_hi collision_lo collision_hi\n" + text);
         series.push_back(std::move(s));
       }
       if (series.empty()) continue;
 
       std::string gp;
-      gp += "set terminal pngcairo size 720,480 font 'DejaVu Sans,11' linewidth 1.5\n";
-      gp += "set grid lc rgb '#dddddd'\nset key outside right top\nset border 3\nset tics nomirror\n";
+      // noenhanced: planner names keep their underscores (no subscripts).
+      gp += "set terminal pngcairo size 760,480 font 'DejaVu Sans,11' linewidth 1.5 noenhanced\n";
+      gp += "set grid lc rgb '#dddddd'\nset key outside right top reverse Left samplen 2.5\n";
+      gp += "set border 3\nset tics nomirror\n";
       gp += "set xlabel " + quoted(x_label) + "\n";
       gp += log_x ? "set logscale x\n" : "unset logscale x\n";
       gp += "set xrange [" + num(log_x ? x_lo / 1.15 : x_lo) + ":" + num(log_x ? x_hi * 1.15 : x_hi) + "]\n";
@@ -176,7 +180,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         for (double x : xs) tics += (tics.empty() ? "" : ", ") + num(x);
         gp += "set xtics (" + tics + ")\n";
       }
-      gp += "set style fill transparent solid 0.15 noborder\n";
+      gp += "set style fill transparent solid 0.15 noborder\nset format y '%g'\n";
       struct Panel {
         const char* metric;
         const char* title;
@@ -186,9 +190,10 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         const char* yrange;
       };
       const Panel panels[] = {
-          {"collision", "collision rate (robot moving)", "3", nullptr, false, "[0:1.02]"},
+          {"collision", "collision rate, robot moving (95% Wilson band)", "3", "12:13", false,
+           "[-0.02:1.02]"},
           {"return", "discounted return (mean +- std)", "4", "($4-$5):($4+$5)", false, "[*:*]"},
-          {"success", "success rate", "2", nullptr, false, "[0:1.02]"},
+          {"success", "success rate (95% Wilson band)", "2", "10:11", false, "[-0.02:1.02]"},
           {"time", "planning time per step, s (mean +- std)", "($6>0?$6:1/0)",
            "($6-$7>$6/20?$6-$7:$6/20):($6+$7)", true, "[*:*]"}};
       std::vector<std::pair<std::string, std::string>> renames;
@@ -199,7 +204,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         gp += "\nset output " + quoted(tmp) + "\n";
         gp += "set title " + quoted(set.title + ": " + p.title) + "\n";
         gp += std::string("set yrange ") + p.yrange + "\n";
-        gp += p.log_y ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '%g'\n";
+        gp += p.log_y ? "set logscale y\n" : "unset logscale y\n";
         std::string plot;
         for (const Series& s : series) {
           const std::string c = "lc rgb '" + s.colour + "'";
