@@ -28,6 +28,7 @@ report:
     - name: comparison
       title: "Figure 3"
       planners: [mcts_vo_tree, mcts, nmpc, dwa, vo_planner]
+      no_band: [nmpc]   # as the paper: its std would swamp the plot
     - name: ablation
       title: "Figure 4"
       planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout]

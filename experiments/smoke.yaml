@@ -1,20 +1,20 @@
-# A one-minute version of paper.yaml: the same planners and figure sets, two m
-# values and a few seeds, for checking a build or a change end to end.
+# A one-minute version of paper.yaml: the same planners and figure sets, three m
+# values and 10 seeds, for checking a build or a change end to end.
 #   vomcts sweep experiments/smoke.yaml --out runs/smoke && vomcts report runs/smoke
 name: smoke
-description: paper.yaml in small (m 10 and 50, 4 seeds)
+description: paper.yaml in small (m 10, 100 and 400, 10 seeds)
 scenarios:
   - ../scenarios/paper.yaml
-seeds: {from: 0, count: 4}
+seeds: {from: 0, count: 10}
 planners:
   - name: mcts_vo_tree
-    grid: {simulations: [10, 50]}
+    grid: {simulations: [10, 100, 400]}
   - name: mcts
-    grid: {simulations: [10, 50]}
+    grid: {simulations: [10, 100, 400]}
   - name: mcts_vo_rollout
-    grid: {simulations: [10, 50]}
+    grid: {simulations: [10, 100, 400]}
   - name: mcts_vo2
-    grid: {simulations: [10, 50]}
+    grid: {simulations: [10, 100, 400]}
   - vo_planner
   - dwa
   - nmpc
@@ -25,6 +25,7 @@ report:
     - name: comparison
       title: "Figure 3 (smoke)"
       planners: [mcts_vo_tree, mcts, nmpc, dwa, vo_planner]
+      no_band: [nmpc]   # as the paper: its std would swamp the plot
     - name: ablation
       title: "Figure 4 (smoke)"
       planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout]

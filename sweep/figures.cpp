@@ -77,6 +77,7 @@ struct Series {
   std::string label;
   std::string colour;
   bool flat = false;  ///< no x: drawn as a horizontal line over the x range
+  bool band = true;   ///< draw the return's std band
   std::string data;   ///< data file path
 };
 
@@ -106,7 +107,7 @@ void require_gnuplot() {
 
 std::vector<FigureSet> figure_sets(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
   if (!info.report.figures.empty()) return info.report.figures;
-  FigureSet all{"all", info.name.empty() ? "all planners" : info.name, {}};
+  FigureSet all{"all", info.name.empty() ? "all planners" : info.name, {}, {}};
   for (const PlannerLabel& p : info.planners) all.planners.push_back(p.label);
   for (const GroupSummary& g : groups)
     if (std::find(all.planners.begin(), all.planners.end(), g.planner) == all.planners.end())
@@ -147,6 +148,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         Series s;
         s.label = set.planners[k];
         s.colour = colour_for(mine.front()->planner_name, static_cast<int>(k));
+        s.band = std::find(set.no_band.begin(), set.no_band.end(), s.label) == set.no_band.end();
         s.flat = std::none_of(mine.begin(), mine.end(), [](const GroupSummary* g) { return g->x.has_value(); });
         std::string text;
         if (s.flat) {
@@ -208,7 +210,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         std::string plot;
         for (const Series& s : series) {
           const std::string c = "lc rgb '" + s.colour + "'";
-          if (p.band)
+          if (p.band && (s.band || std::string(p.metric) != "return"))
             plot += (plot.empty() ? "" : ", \\\n     ") + quoted(s.data) + " using 1:" + p.band +
                     " with filledcurves " + c + " notitle";
         }

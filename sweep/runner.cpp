@@ -99,7 +99,8 @@ std::string sweep_info_json(const Sweep& sweep) {
     planners.push_back({{"label", p.label}, {"planner", p.planner_name}, {"has_x", p.has_x}});
   nlohmann::json figures = nlohmann::json::array();
   for (const FigureSet& f : sweep.report.figures)
-    figures.push_back({{"name", f.name}, {"title", f.title}, {"planners", f.planners}});
+    figures.push_back(
+        {{"name", f.name}, {"title", f.title}, {"planners", f.planners}, {"no_band", f.no_band}});
   const nlohmann::json info = {
       {"name", sweep.name},
       {"description", sweep.description},

@@ -431,6 +431,21 @@ class SpecLoader {
     }
   }
 
+  /// A list of planner labels, each one an entry's.
+  std::vector<std::string> read_labels(const YAML::Node& list, const std::string& field,
+                                       const std::vector<PlannerEntry>& planners) const {
+    if (!list.IsSequence()) r_.fail(list, field, "expected a list of planner labels");
+    std::vector<std::string> out;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string label = r_.text(list[k], field + "[" + std::to_string(k) + "]");
+      const bool known = std::any_of(planners.begin(), planners.end(),
+                                     [&](const PlannerEntry& p) { return p.label.label == label; });
+      if (!known) r_.fail(list[k], field, "no planner entry is labelled '" + label + "'");
+      out.push_back(label);
+    }
+    return out;
+  }
+
   void read_report(const YAML::Node& n, const std::vector<PlannerEntry>& planners,
                    ReportSpec& rep) {
     std::set<std::string> grid_keys;
@@ -447,23 +462,17 @@ class SpecLoader {
       if (!f.IsSequence()) r_.fail(f, "report.figures", "expected a list of figure sets");
       for (std::size_t i = 0; i < f.size(); ++i) {
         const std::string field = "report.figures[" + std::to_string(i) + "]";
-        r_.check_keys(f[i], field, {"name", "title", "planners"});
+        r_.check_keys(f[i], field, {"name", "title", "planners", "no_band"});
         FigureSet set;
         set.name = r_.text(r_.required(f[i], "name", field), field + ".name");
         if (!is_plain_name(set.name))
           r_.fail(f[i]["name"], field + ".name", "letters, digits and _ . + - only");
         set.title = r_.text(f[i], "title", field, set.name);
-        const YAML::Node list = r_.required(f[i], "planners", field);
-        if (!list.IsSequence() || list.size() == 0)
-          r_.fail(list, field + ".planners", "expected a non-empty list of planner labels");
-        for (std::size_t k = 0; k < list.size(); ++k) {
-          const std::string label = r_.text(list[k], field + ".planners[" + std::to_string(k) + "]");
-          const bool known = std::any_of(planners.begin(), planners.end(), [&](const PlannerEntry& p) {
-            return p.label.label == label;
-          });
-          if (!known) r_.fail(list[k], field + ".planners", "no planner entry is labelled '" + label + "'");
-          set.planners.push_back(label);
-        }
+        set.planners = read_labels(r_.required(f[i], "planners", field), field + ".planners", planners);
+        if (set.planners.empty())
+          r_.fail(f[i]["planners"], field + ".planners", "expected a non-empty list of planner labels");
+        if (const YAML::Node nb = f[i]["no_band"]; nb.IsDefined())
+          set.no_band = read_labels(nb, field + ".no_band", planners);
         for (const FigureSet& other : rep.figures)
           if (other.name == set.name) r_.fail(f[i]["name"], field + ".name", "used twice");
         rep.figures.push_back(std::move(set));

@@ -36,6 +36,7 @@ struct FigureSet {
   std::string name;                   ///< file-name prefix, e.g. "comparison"
   std::string title;                  ///< e.g. "Figure 3: comparison"
   std::vector<std::string> planners;  ///< labels, drawing order
+  std::vector<std::string> no_band;   ///< labels drawn without the return's std band (the paper's NMPC)
 };
 
 struct ReportSpec {

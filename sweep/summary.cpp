@@ -71,7 +71,8 @@ SweepInfo parse_sweep_info(const std::string& text, const std::string& name) {
     for (const json& f : r.value("figures", json::array()))
       info.report.figures.push_back({f.at("name").get<std::string>(),
                                      f.value("title", f.at("name").get<std::string>()),
-                                     f.at("planners").get<std::vector<std::string>>()});
+                                     f.at("planners").get<std::vector<std::string>>(),
+                                     f.value("no_band", std::vector<std::string>())});
   } catch (const json::exception& e) {
     throw Error(detail::concat(name, ": ", e.what()));
   }

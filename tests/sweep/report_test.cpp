@@ -58,7 +58,7 @@ TEST(Report, DrawsEveryFigureSetAsPng) {
   ScratchDir dir("figures");
   make_sweep(dir / "out",
              "report:\n  figures:\n    - {name: moving, planners: [straight]}\n"
-             "    - {name: still, title: Standing, planners: [stop_long, stop]}\n");
+             "    - {name: still, title: Standing, planners: [stop_long, stop], no_band: [stop]}\n");
   const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report " + dir / "out");
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("| paper | straight |"), std::string::npos) << out;  // the printed table
@@ -73,7 +73,11 @@ TEST(Report, DrawsEveryFigureSetAsPng) {
     }
   // The data behind the lines: baselines flat over the x range.
   EXPECT_TRUE(fs::exists(dir / "out/figures/paper/data/still_stop.dat"));
-  EXPECT_TRUE(fs::exists(dir / "out/figures/paper/still.gp"));
+  // no_band drops only that planner's return band.
+  const std::string gp = read_text_file(dir / "out/figures/paper/still.gp");
+  EXPECT_EQ(gp.find("still_stop.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("still_stop_long.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("still_stop.dat' using 1:10:11"), std::string::npos) << gp;  // rates keep theirs
 }
 
 TEST(Report, MissingFolderIsAClearError) {
