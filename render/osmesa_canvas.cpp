@@ -1,0 +1,94 @@
+#include "render/osmesa_canvas.hpp"
+
+#include <GL/osmesa.h>
+
+#include "core/error.hpp"
+
+namespace vomcts::render {
+
+struct OsmesaCanvas::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<std::uint8_t> rgba;  ///< the colour buffer OSMesa renders into
+  int width = 0;
+  int height = 0;
+
+  /// OSMesa has one current context per thread; several canvases may share
+  /// a thread, so every entry point makes its own context current first.
+  void make_current() {
+    if (OSMesaGetCurrentContext() == context) return;
+    VOMCTS_CHECK(OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, width, height),
+                 "render: OSMesaMakeCurrent failed");
+    // Row 0 of our buffer is the top of the image.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+  }
+};
+
+OsmesaCanvas::OsmesaCanvas(int width_px, int height_px)
+    : Draw(width_px, height_px), impl_(std::make_unique<Impl>()) {
+  impl_->width = width_px;
+  impl_->height = height_px;
+  impl_->rgba.assign(static_cast<std::size_t>(width_px) * height_px * 4, 0);
+  // Colour only: no depth, stencil or accumulation buffers; painter's order decides.
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  VOMCTS_CHECK(impl_->context, "render: OSMesa could not create a context (is libOSMesa the "
+                               "gallium build with llvmpipe or softpipe?)");
+  impl_->make_current();
+  glViewport(0, 0, width_px, height_px);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  // Pixel coordinates with y down: (0, 0) is the top-left corner of the image.
+  glOrtho(0.0, width_px, height_px, 0.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  // Exact colours: no smoothing, no dithering, no blending.
+  glDisable(GL_DITHER);
+  glDisable(GL_BLEND);
+  glDisable(GL_POLYGON_SMOOTH);
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  // Flat shading: a triangle takes its (provoking) vertex's colour exactly,
+  // with no interpolation rounding.
+  glShadeModel(GL_FLAT);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+}
+
+OsmesaCanvas::~OsmesaCanvas() {
+  if (OSMesaGetCurrentContext() == impl_->context) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(impl_->context);
+}
+
+void OsmesaCanvas::fill_all(Color c) {
+  impl_->make_current();
+  glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void OsmesaCanvas::fill_triangles(const std::vector<float>& xy,
+                                  const std::vector<std::uint8_t>& rgb) {
+  if (xy.size() < 6) return;
+  impl_->make_current();
+  glVertexPointer(2, GL_FLOAT, 0, xy.data());
+  glColorPointer(3, GL_UNSIGNED_BYTE, 0, rgb.data());
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xy.size() / 2));
+}
+
+Image OsmesaCanvas::read() {
+  flush();
+  impl_->make_current();
+  glFinish();
+  Image out(impl_->width, impl_->height);
+  const std::size_t n = static_cast<std::size_t>(impl_->width) * impl_->height;
+  const std::uint8_t* src = impl_->rgba.data();
+  std::uint8_t* dst = out.rgb.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    dst[3 * i] = src[4 * i];
+    dst[3 * i + 1] = src[4 * i + 1];
+    dst[3 * i + 2] = src[4 * i + 2];
+  }
+  return out;
+}
+
+}  // namespace vomcts::render

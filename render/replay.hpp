@@ -1,0 +1,70 @@
+#pragma once
+// Replays of episode records: GIF per episode, PNG per frame, PNG of the
+// initial state. What `vomcts run --gif`, `vomcts replay` and `vomcts render`
+// call. Every file is written whole or not at all (temporary file, rename).
+#include <memory>
+#include <set>
+#include <string>
+
+#include "render/image.hpp"
+#include "render/scene.hpp"
+#include "sim/record.hpp"
+
+namespace vomcts::render {
+
+struct RenderOptions {
+  int width = 640;                ///< px
+  int height = 640;               ///< px
+  std::set<Overlay> overlays;     ///< none by default
+  int frame_delay_cs = 10;        ///< GIF: each step's frame, 1/100 s
+  int final_hold_cs = 200;        ///< GIF: the final frame, 1/100 s
+  int obstacle_trail_steps = 15;  ///< steps of trail with the trails overlay
+};
+
+/// Parses "vo,tree,radii,trails,contacts" (any subset, any order; "all";
+/// "none" or "" for no overlay). Throws vomcts::Error naming a bad item.
+std::set<Overlay> parse_overlays(const std::string& csv);
+const char* to_string(Overlay overlay);
+
+/// Renders frames of records; keeps one OSMesa context for all of them.
+class ReplayRenderer {
+ public:
+  /// Throws vomcts::Error on bad options or when OSMesa cannot start.
+  explicit ReplayRenderer(const RenderOptions& options);
+  ~ReplayRenderer();
+  ReplayRenderer(const ReplayRenderer&) = delete;
+  ReplayRenderer& operator=(const ReplayRenderer&) = delete;
+
+  /// Frame `frame` of `record` (0 .. frame_count(record) - 1): the state at
+  /// the start of that step with the step's planner overlays; the last frame
+  /// is the end state.
+  Image frame(const EpisodeRecord& record, int frame);
+  const RenderOptions& options() const { return options_; }
+
+ private:
+  RenderOptions options_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The episode as an animated GIF (one frame per step plus the end state,
+/// looping forever, the last frame held for final_hold_cs).
+std::string episode_gif(const EpisodeRecord& record, const RenderOptions& options);
+void write_episode_gif(const EpisodeRecord& record, const RenderOptions& options,
+                       const std::string& gif_path);
+/// Every frame as DIR/frame_00000.png, ... (DIR is created when missing).
+void write_episode_frames(const EpisodeRecord& record, const RenderOptions& options,
+                          const std::string& dir);
+/// Renders each frame once and writes the GIF (when `gif_path` is not empty)
+/// and the PNG frames (when `frames_dir` is not empty). The GIF is written
+/// after the last frame, so a failure leaves no GIF at all.
+void write_episode_outputs(const EpisodeRecord& record, const RenderOptions& options,
+                           const std::string& gif_path, const std::string& frames_dir);
+/// Frame 0 (the initial state) as a PNG.
+void write_initial_png(const EpisodeRecord& record, const RenderOptions& options,
+                       const std::string& png_path);
+
+/// The file name of frame `frame` inside a frames folder: "frame_00012.png".
+std::string frame_file_name(int frame);
+
+}  // namespace vomcts::render

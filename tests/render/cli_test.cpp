@@ -1,0 +1,94 @@
+// `vomcts replay`: the command line renders a saved record, and refuses bad
+// input with a clear message, a non-zero exit and no output file.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "render/gif.hpp"
+#include "render/png.hpp"
+#include "render/replay.hpp"
+#include "sim/atomic_file.hpp"
+#include "tests/render/test_records.hpp"
+
+namespace vomcts::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Cli : ::testing::Test {
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("vomcts_render_cli_" + std::string(::testing::UnitTest::GetInstance()
+                                                  ->current_test_info()
+                                                  ->name()) +
+           "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+  /// Runs vomcts with `args` (DISPLAY unset); returns the exit status, stderr in `err`.
+  int vomcts(const std::string& args, std::string* err = nullptr) const {
+    const std::string err_file = file("stderr.txt");
+    const std::string cmd = "env -u DISPLAY '" + std::string(VOMCTS_BINARY) + "' " + args +
+                            " >'" + file("stdout.txt") + "' 2>'" + err_file + "'";
+    const int status = std::system(cmd.c_str());
+    if (err) *err = read_text_file(err_file);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+};
+
+TEST_F(Cli, ReplayWritesTheGifAndFramesOfTheRecord) {
+  const EpisodeRecord r = testing::moving_record(8);
+  write_record(r, file("e.json"));
+  ASSERT_EQ(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --frames '" +
+                   file("frames") + "' --overlay radii,trails --delay 5 --hold 90"),
+            0);
+  const DecodedGif gif = decode_gif(read_text_file(file("e.gif")));
+  ASSERT_EQ(gif.frames.size(), 9u);
+  EXPECT_EQ(gif.delays_cs.front(), 5);
+  EXPECT_EQ(gif.delays_cs.back(), 90);
+  // The CLI's GIF is the library's GIF of the same record and options.
+  RenderOptions options;
+  options.overlays = parse_overlays("radii,trails");
+  options.frame_delay_cs = 5;
+  options.final_hold_cs = 90;
+  EXPECT_EQ(read_text_file(file("e.gif")), episode_gif(r, options));
+  for (int k = 0; k < 9; ++k)
+    EXPECT_TRUE(decode_png(read_text_file(file("frames/" + frame_file_name(k)))) ==
+                gif.frames[k]);
+}
+
+TEST_F(Cli, ReplaySizeOptionSetsTheFrameSize) {
+  write_record(testing::moving_record(2), file("e.json"));
+  ASSERT_EQ(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --size 320x200"),
+            0);
+  const DecodedGif gif = decode_gif(read_text_file(file("e.gif")));
+  EXPECT_EQ(gif.width, 320);
+  EXPECT_EQ(gif.height, 200);
+}
+
+TEST_F(Cli, ReplayRejectsBadInputWithoutWritingAnything) {
+  std::string err;
+  EXPECT_NE(vomcts("replay '" + file("missing.json") + "' --gif '" + file("e.gif") + "'", &err), 0);
+  EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
+  write_file_atomically(file("bad.json"), "{\"header\": {}}");
+  EXPECT_NE(vomcts("replay '" + file("bad.json") + "' --gif '" + file("e.gif") + "'", &err), 0);
+  EXPECT_NE(err.find("not an episode record"), std::string::npos) << err;
+  write_record(testing::moving_record(2), file("e.json"));
+  EXPECT_NE(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --overlay vo,nope",
+                   &err),
+            0);
+  EXPECT_NE(err.find("nope"), std::string::npos) << err;
+  EXPECT_NE(vomcts("replay '" + file("e.json") + "'", &err), 0);
+  EXPECT_NE(err.find("--gif"), std::string::npos) << err;
+  EXPECT_NE(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --size 10x10",
+                   &err),
+            0);
+  EXPECT_FALSE(fs::exists(file("e.gif")));
+}
+
+}  // namespace
+}  // namespace vomcts::render

@@ -1,0 +1,30 @@
+// `vomcts replay RECORD.json --gif out.gif [--frames DIR] [--overlay ...]`:
+// renders a saved episode record without re-running anything.
+#include "core/error.hpp"
+#include "sim/record.hpp"
+#include "tools/commands.hpp"
+#include "tools/render_flags.hpp"
+
+namespace vomcts::cli {
+
+void add_replay_command(CLI::App& app, Action& chosen) {
+  auto* cmd = app.add_subcommand("replay", "Render a saved episode record to a GIF and/or PNG frames");
+  struct Args {
+    std::string record;
+    RenderFlags render;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("record", args->record, "Episode record (JSON, from `vomcts run --out`)")
+      ->required()
+      ->type_name("RECORD.json");
+  add_render_flags(*cmd, args->render);
+  cmd->callback([&chosen, args] {
+    chosen = [args] {
+      VOMCTS_CHECK(args->render.wanted(), "replay: nothing to write: give --gif PATH and/or --frames DIR");
+      write_render_outputs(read_record(args->record), args->render);
+      return 0;
+    };
+  });
+}
+
+}  // namespace vomcts::cli

@@ -1,0 +1,110 @@
+#include "tools/render_flags.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/error.hpp"
+#ifdef VOMCTS_HAVE_RENDER
+#include "render/replay.hpp"
+#endif
+
+namespace vomcts::cli {
+
+namespace {
+
+/// "640x480" -> (640, 480); throws vomcts::Error otherwise.
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra);
+  VOMCTS_CHECK(n == 3 && (x == 'x' || x == 'X') && w >= 64 && h >= 64 && w <= 8192 && h <= 8192,
+               "--size: '", text, "' is not WIDTHxHEIGHT with both in 64..8192 px");
+  return {w, h};
+}
+
+/// A CLI11 check that runs `parse` and reports its vomcts::Error.
+template <typename Parse>
+std::function<std::string(const std::string&)> validator(Parse parse) {
+  return [parse](const std::string& text) {
+    try {
+      parse(text);
+      return std::string();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+  };
+}
+
+#ifdef VOMCTS_HAVE_RENDER
+render::RenderOptions options_of(const RenderFlags& flags) {
+  render::RenderOptions o;
+  std::tie(o.width, o.height) = parse_size(flags.size);
+  o.overlays = render::parse_overlays(flags.overlay);
+  o.frame_delay_cs = flags.delay_cs;
+  o.final_hold_cs = flags.hold_cs;
+  return o;
+}
+#endif
+
+#ifndef VOMCTS_HAVE_RENDER
+[[noreturn]] void no_renderer() {
+  throw Error("this vomcts was built without the renderer (VOMCTS_BUILD_RENDER=OFF)");
+}
+#endif
+
+}  // namespace
+
+void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs) {
+  if (outputs) {
+    cmd.add_option("--gif", flags.gif, "Write the episode as an animated GIF")->type_name("PATH");
+    cmd.add_option("--frames", flags.frames, "Write every frame as DIR/frame_NNNNN.png")
+        ->type_name("DIR");
+  }
+#ifdef VOMCTS_HAVE_RENDER
+  cmd.add_option("--overlay", flags.overlay,
+                 "Overlays, comma-separated: vo, tree, radii, trails, contacts, all, none")
+      ->type_name("LIST")
+      ->check(validator([](const std::string& s) { render::parse_overlays(s); }));
+#else
+  cmd.add_option("--overlay", flags.overlay, "Overlays (this build has no renderer)");
+#endif
+  cmd.add_option("--size", flags.size, "Image size in pixels")
+      ->type_name("WxH")
+      ->capture_default_str()
+      ->check(validator(parse_size));
+  cmd.add_option("--delay", flags.delay_cs, "GIF time per step, 1/100 s")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  cmd.add_option("--hold", flags.hold_cs, "GIF time of the final frame, 1/100 s")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+}
+
+void write_render_outputs(const EpisodeRecord& record, const RenderFlags& flags) {
+  if (!flags.wanted()) return;
+#ifdef VOMCTS_HAVE_RENDER
+  render::write_episode_outputs(record, options_of(flags), flags.gif, flags.frames);
+  const int frames = render::frame_count(record);
+  if (!flags.gif.empty()) std::cout << "wrote " << flags.gif << " (" << frames << " frames)\n";
+  if (!flags.frames.empty())
+    std::cout << "wrote " << frames << " frames to " << flags.frames << "\n";
+#else
+  (void)record;
+  no_renderer();
+#endif
+}
+
+void write_render_png(const EpisodeRecord& record, const RenderFlags& flags,
+                      const std::string& png_path) {
+#ifdef VOMCTS_HAVE_RENDER
+  render::write_initial_png(record, options_of(flags), png_path);
+  std::cout << "wrote " << png_path << "\n";
+#else
+  (void)record;
+  (void)flags;
+  (void)png_path;
+  no_renderer();
+#endif
+}
+
+}  // namespace vomcts::cli
