@@ -89,10 +89,12 @@ class SceneDrawer {
     if (on(Overlay::trails)) obstacle_trails();
     robot_trail();
     walls();
-    d_.draw_cross(r_.world.goal, 0.25, px(0.06, 3.0), palette::goal);
     obstacles();
+    // The goal over the obstacles: one parked on it must not hide it.
+    d_.draw_cross(r_.world.goal, 0.25, px(0.06, 3.0), palette::goal);
     if (on(Overlay::radii)) inflated_edges();
     robot();
+    touched_outlines();
     if (on(Overlay::radii))
       d_.draw_circle(f_.robot->position, o_.robot_max_speed * r_.world.dt, 2.0, palette::r1_edge);
     if (on(Overlay::vo) && f_.plan && f_.plan->stats.vo_computed) vo_arcs();
@@ -159,6 +161,13 @@ class SceneDrawer {
     for (const ObstacleState& o : *f_.obstacles)
       d_.draw_disc(o.position, o.radius,
                    touched(BodyKind::obstacle, o.id) ? palette::collided : palette::obstacle);
+  }
+
+  /// The outline of a touched obstacle over the robot, so an overlap shows.
+  void touched_outlines() {
+    for (const ObstacleState& o : *f_.obstacles)
+      if (touched(BodyKind::obstacle, o.id))
+        d_.draw_circle(o.position, o.radius, 2.0, palette::collided);
   }
 
   void robot() {
@@ -243,11 +252,16 @@ class SceneDrawer {
     if (auto it = r_.planner_params.find("simulations"); it != r_.planner_params.end())
       planner += " m=" + it->second;
     const int n = static_cast<int>(r_.steps.size());
-    const std::string line1 = "step " + std::to_string(f_.index) + "/" + std::to_string(n) +
-                              "  t " + format("%.1f", f_.time) + " s  " + planner;
+    std::string line1 = "step " + std::to_string(f_.index) + "/" + std::to_string(n) + "  t " +
+                        format("%.1f", f_.time) + " s  " + planner;
     std::string line2;
     if (n == 0) {
-      line2 = "initial state, seed " + std::to_string(r_.seed);
+      // A scenario preview (vomcts render): name it instead of a planner.
+      const auto name = r_.scenario.find("name");
+      line1 = name != r_.scenario.end() && name->is_string() ? name->get<std::string>()
+                                                             : r_.scenario_file;
+      line2 = "initial state, seed " + std::to_string(r_.seed) + ", " +
+              std::to_string(f_.obstacles->size()) + " obstacles";
     } else if (f_.final) {
       line2 = std::string(to_string(r_.summary.outcome)) + " after " + std::to_string(n) +
               " steps  rho " + format("%.3f", r_.summary.discounted_return);

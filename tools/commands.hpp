@@ -16,5 +16,6 @@ void add_planners_command(CLI::App& app, Action& chosen);
 void add_check_command(CLI::App& app, Action& chosen);
 void add_run_command(CLI::App& app, Action& chosen);
 void add_replay_command(CLI::App& app, Action& chosen);
+void add_render_command(CLI::App& app, Action& chosen);
 
 }  // namespace vomcts::cli

@@ -9,6 +9,8 @@
 #include "render/png.hpp"
 #include "render/replay.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/episode.hpp"
+#include "sim/scenario.hpp"
 #include "tests/render/test_records.hpp"
 
 namespace vomcts::render {
@@ -88,6 +90,64 @@ TEST_F(Cli, ReplayRejectsBadInputWithoutWritingAnything) {
                    &err),
             0);
   EXPECT_FALSE(fs::exists(file("e.gif")));
+}
+
+TEST_F(Cli, RealEpisodeReplaysWithEveryBodyWhereTheRecordSaysItIs) {
+  const std::string scenario = std::string(VOMCTS_SOURCE_DIR) + "/scenarios/paper.yaml";
+  ASSERT_EQ(vomcts("run '" + scenario + "' --planner straight --seed 1 --out '" + file("e.json") +
+                   "'"),
+            0);
+  ASSERT_EQ(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --frames '" +
+                   file("frames") + "'"),
+            0);
+  const EpisodeRecord r = read_record(file("e.json"));
+  ASSERT_GE(r.steps.size(), 5u);
+  const DecodedGif gif = decode_gif(read_text_file(file("e.gif")));
+  ASSERT_EQ(gif.frames.size(), r.steps.size() + 1);
+  const View view = scene_view(r, 640, 640, SceneOptions{});
+  const auto at = [&](const Image& im, const Vec2& w) {
+    const Vec2 p = view.to_pixel(w);
+    return im.at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+  };
+  int obstacles_checked = 0;
+  for (std::size_t k = 0; k < gif.frames.size(); ++k) {
+    const Image& im = gif.frames[k];
+    const RobotPose& robot = k == 0 ? r.initial_robot : r.steps[k - 1].robot;
+    const auto& obstacles = k == 0 ? r.initial_obstacles : r.steps[k - 1].obstacles;
+    EXPECT_TRUE(at(im, robot.position) == palette::robot) << "frame " << k;
+    for (const ObstacleState& o : obstacles) {
+      // Skip discs the robot or the goal cross may cover.
+      if ((o.position - robot.position).norm() < r.world.robot_radius + o.radius + 0.05 ||
+          (o.position - r.world.goal).norm() < 0.4)
+        continue;
+      EXPECT_TRUE(at(im, o.position) == palette::obstacle) << "frame " << k << " obstacle " << o.id;
+      ++obstacles_checked;
+    }
+    EXPECT_TRUE(decode_png(read_text_file(file("frames/" + frame_file_name(static_cast<int>(k))))) ==
+                im);
+  }
+  EXPECT_GT(obstacles_checked, 100);
+}
+
+TEST_F(Cli, RenderDrawsTheScenarioInitialState) {
+  const std::string scenario = std::string(VOMCTS_SOURCE_DIR) + "/scenarios/corridor.yaml";
+  ASSERT_EQ(vomcts("render '" + scenario + "' --png '" + file("c.png") + "' --seed 3"), 0);
+  const Image image = decode_png(read_text_file(file("c.png")));
+  EXPECT_EQ(image.width, 640);
+  const EpisodeRecord r = initial_record(load_scenario(scenario), 3);
+  ASSERT_TRUE(r.steps.empty());
+  ReplayRenderer renderer({});
+  EXPECT_TRUE(image == renderer.frame(r, 0));
+  const Vec2 p = scene_view(r, 640, 640, SceneOptions{}).to_pixel(r.initial_robot.position);
+  EXPECT_TRUE(image.at(static_cast<int>(p.x()), static_cast<int>(p.y())) == palette::robot);
+  // Another seed places the obstacles elsewhere.
+  ASSERT_EQ(vomcts("render '" + scenario + "' --png '" + file("d.png") + "' --seed 4"), 0);
+  EXPECT_FALSE(decode_png(read_text_file(file("d.png"))) == image);
+  // Errors name the file; nothing is written.
+  std::string err;
+  EXPECT_NE(vomcts("render '" + file("none.yaml") + "' --png '" + file("e.png") + "'", &err), 0);
+  EXPECT_NE(err.find("none.yaml"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(file("e.png")));
 }
 
 }  // namespace
