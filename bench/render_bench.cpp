@@ -34,7 +34,7 @@ void BM_DrawFrame(benchmark::State& state) {
   ReplayRenderer renderer(options_for(static_cast<int>(state.range(0))));
   int k = 0;
   for (auto _ : state) {
-    Image image = renderer.frame(r, k);
+    const Image& image = renderer.frame(r, k);
     benchmark::DoNotOptimize(image.rgb.data());
     k = (k + 1) % frame_count(r);
   }

@@ -89,7 +89,8 @@ struct GifEncoder::Impl {
   int frames = 0;
   int quantised = 0;
   Image shown;  ///< what a decoder displays after the frames so far
-  std::vector<GifByteType> indices;
+  std::vector<GifByteType> indices;  ///< reused between frames, as is `keep`
+  std::vector<std::uint8_t> keep;    ///< 1 where a pixel is left transparent
 
   void check(int status, const char* what) const {
     VOMCTS_CHECK(status == GIF_OK, "render: GIF ", what, " failed: ", GifErrorString(gif->Error));
@@ -123,14 +124,14 @@ struct GifEncoder::Impl {
              std::vector<GifColorType>& palette, int& transparent_index) {
     PaletteBuilder builder(transparent ? 255 : 256);
     indices.resize(static_cast<std::size_t>(box.w) * box.h);
-    std::vector<bool> keep(transparent ? indices.size() : 0, false);
+    keep.assign(transparent ? indices.size() : 0, 0);
     std::size_t k = 0;
     for (int y = box.y; y < box.y + box.h; ++y) {
       const std::uint8_t* p = &frame.rgb[(static_cast<std::size_t>(y) * width + box.x) * 3];
       const std::uint8_t* q = &shown.rgb[(static_cast<std::size_t>(y) * width + box.x) * 3];
       for (int x = 0; x < box.w; ++x, p += 3, q += 3, ++k) {
         if (transparent && std::memcmp(p, q, 3) == 0) {
-          keep[k] = true;
+          keep[k] = 1;
           continue;
         }
         const int i = builder.index(pack(p));

@@ -75,11 +75,13 @@ void OsmesaCanvas::fill_triangles(const std::vector<float>& xy,
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xy.size() / 2));
 }
 
-Image OsmesaCanvas::read() {
+void OsmesaCanvas::read(Image& out) {
   flush();
   impl_->make_current();
   glFinish();
-  Image out(impl_->width, impl_->height);
+  out.width = impl_->width;
+  out.height = impl_->height;
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
   const std::size_t n = static_cast<std::size_t>(impl_->width) * impl_->height;
   const std::uint8_t* src = impl_->rgba.data();
   std::uint8_t* dst = out.rgb.data();
@@ -88,7 +90,6 @@ Image OsmesaCanvas::read() {
     dst[3 * i + 1] = src[4 * i + 1];
     dst[3 * i + 2] = src[4 * i + 2];
   }
-  return out;
 }
 
 }  // namespace vomcts::render

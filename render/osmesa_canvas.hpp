@@ -14,8 +14,14 @@ class OsmesaCanvas final : public Draw {
   OsmesaCanvas(int width_px, int height_px);
   ~OsmesaCanvas() override;
 
-  /// The pixels drawn so far, top row first (flushes and finishes pending GL work).
-  Image read();
+  /// The pixels drawn so far, top row first (flushes and finishes pending GL
+  /// work), into `out`, reusing its storage.
+  void read(Image& out);
+  Image read() {
+    Image out;
+    read(out);
+    return out;
+  }
 
  protected:
   void fill_all(Color color) override;

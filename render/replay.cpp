@@ -96,6 +96,7 @@ SceneOptions scene_options(const EpisodeRecord& record, const RenderOptions& o) 
 
 struct ReplayRenderer::Impl {
   OsmesaCanvas canvas;
+  Image image;
   Impl(int w, int h) : canvas(w, h) {}
 };
 
@@ -106,9 +107,10 @@ ReplayRenderer::ReplayRenderer(const RenderOptions& options) : options_(options)
 
 ReplayRenderer::~ReplayRenderer() = default;
 
-Image ReplayRenderer::frame(const EpisodeRecord& record, int frame) {
+const Image& ReplayRenderer::frame(const EpisodeRecord& record, int frame) {
   draw_scene(record, frame, scene_options(record, options_), impl_->canvas);
-  return impl_->canvas.read();
+  impl_->canvas.read(impl_->image);
+  return impl_->image;
 }
 
 std::string frame_file_name(int frame) {
@@ -133,7 +135,7 @@ void render_episode(const EpisodeRecord& record, const RenderOptions& options, G
   ReplayRenderer renderer(options);
   const int n = frame_count(record);
   for (int k = 0; k < n; ++k) {
-    const Image image = renderer.frame(record, k);
+    const Image& image = renderer.frame(record, k);
     if (gif) gif->add_frame(image, k + 1 == n ? options.final_hold_cs : options.frame_delay_cs);
     if (!frames_dir.empty())
       write_png(image, (fs::path(frames_dir) / frame_file_name(k)).string());

@@ -37,8 +37,10 @@ class ReplayRenderer {
 
   /// Frame `frame` of `record` (0 .. frame_count(record) - 1): the state at
   /// the start of that step with the step's planner overlays; the last frame
-  /// is the end state.
-  Image frame(const EpisodeRecord& record, int frame);
+  /// is the end state. The reference stays valid until the next call (the
+  /// renderer reuses one buffer: a fresh 1.2 MB image per frame cost a fifth
+  /// of the frame time in page faults).
+  const Image& frame(const EpisodeRecord& record, int frame);
   const RenderOptions& options() const { return options_; }
 
  private:

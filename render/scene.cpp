@@ -183,23 +183,24 @@ class SceneDrawer {
   /// Rings of one-step reach around the robot: the turning window red, the VO
   /// safe intervals green. A ring's radius is r_R + |v| t_s, the distance the
   /// robot's leading edge would travel out to, so the rays of the tree overlay
-  /// end on it. Intervals are directions of motion (for the backward speed,
-  /// the heading plus pi).
+  /// end on it. The intervals are action headings (PlanStats); at the backward
+  /// speed the robot moves along heading + pi, so that ring is turned by pi
+  /// and shows where the robot would go.
   void vo_arcs() {
     const PlanStats& s = f_.plan->stats;
     const RobotPose& p = *f_.robot;
     const double rr = r_.world.robot_radius;
     const double turn = std::min(kPi, o_.robot_max_turn_rate * r_.world.dt);
-    const auto ring = [&](double reach, double centre_dir, const std::vector<AngleInterval>& safe,
+    const auto ring = [&](double reach, double turned, const std::vector<AngleInterval>& safe,
                           double width) {
       const double radius = rr + reach * r_.world.dt;
-      d_.draw_arc(p.position, radius, centre_dir - turn, centre_dir + turn, width,
-                  palette::vo_forbidden);
+      const double centre = p.heading + turned;
+      d_.draw_arc(p.position, radius, centre - turn, centre + turn, width, palette::vo_forbidden);
       for (const AngleInterval& i : safe)
-        d_.draw_arc(p.position, radius, i.lo, i.hi, width, palette::vo_safe);
+        d_.draw_arc(p.position, radius, i.lo + turned, i.hi + turned, width, palette::vo_safe);
     };
-    ring(o_.robot_max_speed, p.heading, s.safe_forward, 5.0);
-    ring(o_.robot_backward_speed, p.heading + kPi, s.safe_backward, 3.0);
+    ring(o_.robot_max_speed, 0.0, s.safe_forward, 5.0);
+    ring(o_.robot_backward_speed, kPi, s.safe_backward, 3.0);
   }
 
   void root_actions() {

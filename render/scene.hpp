@@ -13,7 +13,7 @@
 namespace vomcts::render {
 
 enum class Overlay {
-  vo,        ///< safe (green) and forbidden (red) heading arcs of the step's VO computation
+  vo,        ///< safe (green) and forbidden (red) arcs of the step's VO headings, forward and backward
   tree,      ///< MCTS root actions as rays from the robot's edge, |v| t_s long, coloured by Q
   radii,     ///< r1 = v_max t_s around the robot, r2 = r_i + r_R + v_max,i t_s around obstacles
   trails,    ///< recent obstacle positions

@@ -213,7 +213,9 @@ TEST(Overlays, VoArcsShowSafeAndForbiddenHeadings) {
   EXPECT_TRUE(same(probe.at(p + forward * unit(h - 0.5)), palette::vo_safe));
   EXPECT_TRUE(same(probe.at(p + forward * unit(h + 1.2)), palette::vo_forbidden));
   EXPECT_TRUE(same(probe.at(p + forward * unit(h + kPi)), palette::background));  // not reachable
+  // Backward: safe action headings h +- 0.5 move the robot towards h + pi +- 0.5.
   EXPECT_TRUE(same(probe.at(p + backward * unit(h + kPi)), palette::vo_safe));
+  EXPECT_TRUE(same(probe.at(p + backward * unit(h)), palette::background));  // not drawn at h
   EXPECT_TRUE(same(probe.at(p + backward * unit(h + kPi + 1.0)), palette::vo_forbidden));
   // The final frame plans nothing: no arcs.
   const Vec2 q = r.steps[2].robot.position;

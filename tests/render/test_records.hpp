@@ -75,7 +75,8 @@ inline EpisodeRecord moving_record(int steps, int obstacles = 10) {
     s.stats.scalars = {{"depth", 1.0}};
     s.stats.vo_computed = true;
     s.stats.safe_forward = {{heading - 1.0, heading + 0.4}};
-    s.stats.safe_backward = {{heading + kPi - 0.5, heading + kPi + 0.5}};
+    // Action headings safe at the backward speed (the robot then moves along heading + pi).
+    s.stats.safe_backward = {{heading - 0.5, heading + 0.5}};
     for (int j = 0; j < 12; ++j) {
       const double h = wrap_angle(heading - 1.9 + j * 3.8 / 11.0);
       const double v = j % 3 == 0 ? 0.0 : (j % 3 == 1 ? 0.3 : -0.1);
