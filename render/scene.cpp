@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -74,6 +76,18 @@ std::vector<ContactEvent> contacts_of(const EpisodeRecord& r, const Frame& f) {
   std::vector<ContactEvent> out;
   if (f.last) out = f.last->contacts;
   if (f.final && r.summary.collision) out.push_back(*r.summary.collision);
+  return out;
+}
+
+/// Lowest and highest Q of the visited root actions (unvisited ones have no
+/// estimate); nullopt when none was visited.
+std::optional<std::pair<double, double>> q_range(const std::vector<RootActionStat>& actions) {
+  std::optional<std::pair<double, double>> out;
+  for (const RootActionStat& a : actions) {
+    if (a.visits <= 0) continue;
+    out = out ? std::pair(std::min(out->first, a.q), std::max(out->second, a.q))
+              : std::pair(a.q, a.q);
+  }
   return out;
 }
 
@@ -206,14 +220,7 @@ class SceneDrawer {
   void root_actions() {
     const auto& actions = f_.plan->stats.root_actions;
     if (actions.empty()) return;
-    double qmin = 0.0, qmax = 0.0;
-    bool any = false;
-    for (const RootActionStat& a : actions) {
-      if (a.visits <= 0) continue;
-      qmin = any ? std::min(qmin, a.q) : a.q;
-      qmax = any ? std::max(qmax, a.q) : a.q;
-      any = true;
-    }
+    const auto [qmin, qmax] = q_range(actions).value_or(std::pair(0.0, 0.0));
     // Worst first, so the best rays end on top.
     std::vector<const RootActionStat*> order;
     for (const RootActionStat& a : actions) order.push_back(&a);
@@ -276,11 +283,20 @@ class SceneDrawer {
       line2 = "running  reward " + (f_.last ? format("%.3f", f_.last->reward) : std::string("-")) +
               "  sum " + format("%.2f", sum);
       if (contacts > 0) line2 += "  contacts " + std::to_string(contacts);
+      // The tree overlay's colours are relative: say what red and green mean.
+      if (on(Overlay::tree) && f_.plan)
+        if (const auto q = q_range(f_.plan->stats.root_actions))
+          line2 += "  Q " + format("%.2f", q->first) + ".." + format("%.2f", q->second);
     }
     const double line_h = 9.0 * scale;
     const double top = std::max(2.0, (o_.header_px - 2.0 * line_h) / 2.0);
-    d_.draw_text_px(8, top, line1, scale, palette::header_text);
-    d_.draw_text_px(8, top + line_h, line2, scale, palette::header_text);
+    // A line too long for the width drops to the small font rather than being cut.
+    const auto text = [&](double y, const std::string& line) {
+      const int s = Draw::text_width_px(line, scale) + 16 > d_.width() ? 1 : scale;
+      d_.draw_text_px(8, y + (scale - s) * 3.0, line, s, palette::header_text);
+    };
+    text(top, line1);
+    text(top + line_h, line2);
   }
 
   const EpisodeRecord& r_;
