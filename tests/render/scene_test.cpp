@@ -291,6 +291,35 @@ TEST(Overlays, ParseNamesAllAndNone) {
   }
 }
 
+TEST(Scene, FramesHoldOnlyThePaletteAndQColours) {
+  // No anti-aliasing, blending or dithering: every pixel is a colour drawn.
+  std::set<std::tuple<int, int, int>> allowed;
+  for (Color c : {palette::background, palette::wall, palette::obstacle, palette::robot,
+                  palette::robot_tick, palette::robot_trail, palette::goal, palette::obstacle_trail,
+                  palette::r2_fill, palette::r2_edge, palette::r1_edge, palette::vo_safe,
+                  palette::vo_forbidden, palette::contact, palette::collided,
+                  palette::header_background, palette::header_text})
+    allowed.insert({c.r, c.g, c.b});
+  for (int i = 0; i < 16; ++i) {
+    const Color c = q_color(i / 15.0);
+    allowed.insert({c.r, c.g, c.b});
+  }
+  const EpisodeRecord r = moving_record(10, 40);
+  for (int k : {0, 8, 10}) {
+    const Image image = render(r, k, "all").image;
+    std::set<std::tuple<int, int, int>> seen;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const Color c = image.at(x, y);
+        seen.insert({c.r, c.g, c.b});
+      }
+    for (const auto& c : seen)
+      EXPECT_TRUE(allowed.count(c)) << "frame " << k << ": stray colour (" << std::get<0>(c) << ","
+                                    << std::get<1>(c) << "," << std::get<2>(c) << ")";
+    EXPECT_GE(seen.size(), 12u) << "frame " << k;
+  }
+}
+
 TEST(Scene, QColoursAreSixteenDistinctLevels) {
   std::set<std::tuple<int, int, int>> seen;
   for (int i = 0; i <= 100; ++i) {
