@@ -70,11 +70,12 @@ std::string format(const char* fmt, double value) {
   return buf;
 }
 
-/// The contacts a frame highlights: those begun in the step that led to it,
-/// and in the final frame the one that ended the episode.
-std::vector<ContactEvent> contacts_of(const EpisodeRecord& r, const Frame& f) {
+/// The contacts a frame highlights: with the contacts overlay, those begun in
+/// the step that led to it; in the final frame, always the one that ended the
+/// episode (the header says "collision": the picture shows where).
+std::vector<ContactEvent> contacts_of(const EpisodeRecord& r, const Frame& f, bool overlay) {
   std::vector<ContactEvent> out;
-  if (f.last) out = f.last->contacts;
+  if (overlay && f.last) out = f.last->contacts;
   if (f.final && r.summary.collision) out.push_back(*r.summary.collision);
   return out;
 }
@@ -94,8 +95,7 @@ std::optional<std::pair<double, double>> q_range(const std::vector<RootActionSta
 class SceneDrawer {
  public:
   SceneDrawer(const EpisodeRecord& r, const Frame& f, const SceneOptions& o, Draw& d)
-      : r_(r), f_(f), o_(o), d_(d), contacts_(on(Overlay::contacts) ? contacts_of(r, f)
-                                                                      : std::vector<ContactEvent>{}) {}
+      : r_(r), f_(f), o_(o), d_(d), contacts_(contacts_of(r, f, on(Overlay::contacts))) {}
 
   void draw() {
     d_.clear(palette::background);

@@ -102,6 +102,8 @@ TEST_F(Cli, RealEpisodeReplaysWithEveryBodyWhereTheRecordSaysItIs) {
             0);
   const EpisodeRecord r = read_record(file("e.json"));
   ASSERT_GE(r.steps.size(), 5u);
+  // straight drives into obstacle 25 at step 15 on this seed (what makes the check below bite).
+  ASSERT_TRUE(r.summary.collision.has_value());
   const DecodedGif gif = decode_gif(read_text_file(file("e.gif")));
   ASSERT_EQ(gif.frames.size(), r.steps.size() + 1);
   const View view = scene_view(r, 640, 640, SceneOptions{});
@@ -115,7 +117,17 @@ TEST_F(Cli, RealEpisodeReplaysWithEveryBodyWhereTheRecordSaysItIs) {
     const RobotPose& robot = k == 0 ? r.initial_robot : r.steps[k - 1].robot;
     const auto& obstacles = k == 0 ? r.initial_obstacles : r.steps[k - 1].obstacles;
     EXPECT_TRUE(at(im, robot.position) == palette::robot) << "frame " << k;
+    const bool final = k + 1 == gif.frames.size();
     for (const ObstacleState& o : obstacles) {
+      // The final frame marks the obstacle the robot hit, overlays or not.
+      const bool hit = final && r.summary.collision &&
+                       r.summary.collision->kind == BodyKind::obstacle &&
+                       r.summary.collision->body_id == o.id;
+      if (hit) {
+        EXPECT_TRUE(at(im, o.position + 0.15 * (o.position - robot.position).normalized()) ==
+                    palette::collided);
+        continue;
+      }
       // Skip discs the robot or the goal cross may cover.
       if ((o.position - robot.position).norm() < r.world.robot_radius + o.radius + 0.05 ||
           (o.position - r.world.goal).norm() < 0.4)
