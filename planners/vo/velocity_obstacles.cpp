@@ -1,0 +1,227 @@
+#include "planners/vo/velocity_obstacles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace vomcts {
+
+VoGeometry vo_geometry_from_string(const std::string& name) {
+  if (name == "endpoint") return VoGeometry::endpoint;
+  if (name == "cone") return VoGeometry::cone;
+  throw Error(detail::concat("vo_geometry: '", name, "' is not one of endpoint | cone"));
+}
+
+void VoWorld::clear() {
+  x.clear();
+  y.clear();
+  radius.clear();
+  walls.clear();
+}
+
+void VoWorld::add_obstacle(const Vec2& centre, double inflated_radius) {
+  x.push_back(centre.x());
+  y.push_back(centre.y());
+  radius.push_back(inflated_radius);
+}
+
+void VoWorld::build(const Snapshot& snapshot, const VoSettings& settings) {
+  clear();
+  const RobotState& robot = snapshot.robot;
+  const double dt = snapshot.spec().dt;
+  const double range2 = settings.obstacle_range * settings.obstacle_range;
+  for (const ObstacleView& o : snapshot.obstacles) {
+    if ((o.position - robot.position).squaredNorm() > range2) continue;
+    add_obstacle(o.position, o.radius + robot.radius + o.max_speed * dt + settings.safety_margin);
+  }
+  walls.assign(snapshot.spec().walls.begin(), snapshot.spec().walls.end());
+  wall_clearance = robot.radius + settings.safety_margin;
+  geometry = settings.geometry;
+}
+
+namespace {
+
+/// Forbids the headings along which a path of length `reach` from p enters
+/// the open disc (c, radius): the angular extent, seen from p, of the disc
+/// cut to B(p, reach). Its edges are the tangents when the tangent points lie
+/// within reach, else the two points where the circles |x - p| = reach and
+/// |x - c| = radius cross. p must not be inside the disc.
+void forbid_capped_disc(const Vec2& p, const Vec2& c, double radius, double reach, double flip,
+                        SafeSetBuilder& builder) {
+  const Vec2 d = c - p;
+  const double d2 = d.squaredNorm();
+  const double reach_plus = reach + radius;
+  if (d2 >= reach_plus * reach_plus || d2 <= 0.0) return;
+  const double dist = std::sqrt(d2);
+  const double tangent2 = d2 - radius * radius;
+  const double half = tangent2 <= reach * reach
+                          ? std::asin(std::min(radius / dist, 1.0))
+                          : std::acos(std::clamp((reach * reach + tangent2) / (2.0 * reach * dist),
+                                                 -1.0, 1.0));
+  builder.forbid(std::atan2(d.y(), d.x()) + flip, half);
+}
+
+/// Forbids the headings along which the robot disc (radius `clearance`),
+/// moved a distance `reach` from p, would come closer than `clearance` to the
+/// wall. Equivalently the robot centre's path must not enter the open capsule
+/// C = {x : dist(x, wall) < clearance}. C is convex and p is outside it, so
+/// the forbidden headings are the angular extent of C cut to B(p, reach).
+/// A path enters C first through one of the end discs (a, clearance),
+/// (b, clearance) or through the flat face F facing p (the wall shifted by
+/// `clearance` towards p); the far face and the rectangle's ends can only be
+/// reached through those. So the extent is the union of three arcs. When p
+/// is beyond the wall's ends and nearer its line than `clearance`, F does
+/// not face p and the end discs alone cover the entries.
+void forbid_wall(const Vec2& p, const Segment& wall, double clearance, double reach, double flip,
+                 SafeSetBuilder& builder) {
+  forbid_capped_disc(p, wall.a, clearance, reach, flip, builder);
+  forbid_capped_disc(p, wall.b, clearance, reach, flip, builder);
+  Vec2 along = wall.b - wall.a;
+  const double length = along.norm();
+  if (!(length > 0.0)) return;
+  along /= length;
+  Vec2 normal(-along.y(), along.x());  // towards p's side of the wall line
+  double side = (p - wall.a).dot(normal);
+  if (side < 0.0) {
+    normal = -normal;
+    side = -side;
+  }
+  const double h = side - clearance;  // distance from p to the line of F
+  if (h < 0.0 || h >= reach) return;
+  const double foot = (p - wall.a).dot(along);  // p's projection, along the wall
+  const double half_chord = std::sqrt(reach * reach - h * h);
+  const double s0 = std::max(0.0, foot - half_chord);
+  const double s1 = std::min(length, foot + half_chord);
+  if (!(s0 < s1)) return;
+  // The point of F at s lies at (s - foot) along + h (-normal) from p: its
+  // direction is atan2(s - foot, h) from -normal, turning towards `along`.
+  const double a0 = std::atan2(s0 - foot, h);
+  const double a1 = std::atan2(s1 - foot, h);
+  const double turn = cross(-normal, along) > 0.0 ? 1.0 : -1.0;
+  const double towards_wall = std::atan2(-normal.y(), -normal.x());
+  builder.forbid(towards_wall + turn * 0.5 * (a0 + a1) + flip, 0.5 * (a1 - a0));
+}
+
+}  // namespace
+
+bool safe_headings(const VoWorld& world, const Vec2& position, const HeadingWindow& window,
+                   double speed, double dt, SafeSetBuilder& builder,
+                   std::vector<AngleInterval>& out) {
+  builder.reset(window);
+  const double reach = std::abs(speed) * dt;
+  // Backwards the robot moves along heading + pi: an arc of forbidden motion
+  // directions is an arc of forbidden action headings turned by pi.
+  const double flip = speed < 0.0 ? kPi : 0.0;
+  const double px = position.x();
+  const double py = position.y();
+  const std::size_t n = world.x.size();
+  for (std::size_t i = 0; i < n && !builder.all_forbidden(); ++i) {
+    const double dx = world.x[i] - px;
+    const double dy = world.y[i] - py;
+    const double d2 = dx * dx + dy * dy;
+    const double r2 = world.radius[i];
+    if (d2 < r2 * r2) {
+      builder.forbid_all();  // inside an inflated disc: Algorithm 1, line 11
+      break;
+    }
+    const double reach_plus = reach + r2;
+    if (d2 >= reach_plus * reach_plus) continue;  // B(p, reach) misses the inflated disc
+    const double dist = std::sqrt(d2);
+    const double half =
+        world.geometry == VoGeometry::endpoint
+            // |p + reach u - c| < r2  <=>  cos(angle to c) > (reach^2 + d^2 - r2^2) / (2 reach d)
+            ? std::acos(std::clamp((reach * reach + d2 - r2 * r2) / (2.0 * reach * dist), -1.0, 1.0))
+            : std::asin(std::min(r2 / dist, 1.0));
+    builder.forbid(std::atan2(dy, dx) + flip, half);
+  }
+  for (const Segment& wall : world.walls) {
+    if (builder.all_forbidden()) break;
+    const double dist = distance_to_segment(wall, position);
+    if (dist < world.wall_clearance) {
+      builder.forbid_all();
+      break;
+    }
+    if (dist >= reach + world.wall_clearance) continue;
+    forbid_wall(position, wall, world.wall_clearance, reach, flip, builder);
+  }
+  builder.finish(out);
+  return builder.constrained();
+}
+
+void VelocityObstacles::reset(const Snapshot& snapshot, const VoSettings& settings) {
+  world_.build(snapshot, settings);
+  dt_ = snapshot.spec().dt;
+  max_turn_ = snapshot.max_turn();
+  forward_speed_ = snapshot.robot.max_speed;
+  const std::vector<double> speeds = action_speeds(snapshot.spec().action_space, snapshot.robot);
+  backward_speed_ = !speeds.empty() && speeds.front() < 0.0 ? speeds.front() : 0.0;
+}
+
+void VelocityObstacles::compute(const Vec2& position, double heading, VoHeadings& out) {
+  const HeadingWindow window{heading, max_turn_};
+  out.forward_speed = forward_speed_;
+  out.backward_speed = backward_speed_;
+  bool constrained = safe_headings(world_, position, window, forward_speed_, dt_, builder_,
+                                   out.forward);
+  if (backward_speed_ < 0.0) {
+    constrained = safe_headings(world_, position, window, backward_speed_, dt_, builder_,
+                                out.backward) ||
+                  constrained;
+  } else {
+    out.backward.clear();
+  }
+  out.constrained = constrained;
+}
+
+void append_ordinary_actions(double heading, const std::vector<double>& offsets,
+                             const std::vector<double>& speeds, std::vector<Action>& out) {
+  for (const double v : speeds)
+    for (const double offset : offsets) out.push_back({v, wrap_angle(heading + offset)});
+}
+
+void append_vo_actions(const VoHeadings& vo, double heading, int heading_count,
+                       const std::vector<double>& ordinary_offsets,
+                       const std::vector<double>& ordinary_speeds, std::vector<double>& scratch,
+                       std::vector<Action>& out) {
+  if (!vo.constrained) {
+    append_ordinary_actions(heading, ordinary_offsets, ordinary_speeds, out);
+    return;
+  }
+  if (!vo.any_safe()) {
+    // Nothing is safe either way: stand still, free to face anywhere.
+    for (int k = 0; k < heading_count; ++k)
+      out.push_back({0.0, wrap_angle(-kPi + kTwoPi * k / heading_count)});
+    return;
+  }
+  scratch.clear();
+  spread_headings(vo.forward, heading_count, scratch);
+  for (const double h : scratch) out.push_back({vo.forward_speed, h});
+  if (vo.backward_speed < 0.0) {
+    scratch.clear();
+    spread_headings(vo.backward, heading_count, scratch);
+    for (const double h : scratch) out.push_back({vo.backward_speed, h});
+  }
+}
+
+void ordinary_action_offsets(const Snapshot& snapshot, std::vector<double>& offsets,
+                             std::vector<double>& speeds) {
+  const ActionSpaceSpec& spec = snapshot.spec().action_space;
+  offsets = action_headings(spec, 0.0, snapshot.max_turn());
+  speeds = action_speeds(spec, snapshot.robot);
+}
+
+std::vector<Action> vo_action_set(const Snapshot& snapshot, const VoSettings& settings) {
+  VelocityObstacles vo;
+  vo.reset(snapshot, settings);
+  VoHeadings headings;
+  vo.compute(snapshot.robot.position, snapshot.robot.heading, headings);
+  std::vector<double> offsets, speeds, scratch;
+  ordinary_action_offsets(snapshot, offsets, speeds);
+  std::vector<Action> out;
+  append_vo_actions(headings, snapshot.robot.heading, snapshot.spec().action_space.heading_count,
+                    offsets, speeds, scratch, out);
+  return out;
+}
+
+}  // namespace vomcts

@@ -1,0 +1,124 @@
+#pragma once
+// Velocity obstacles (Algorithm 1, REFERENCE.md §5): the headings within the
+// turning window along which one step at a given speed is safe from every
+// obstacle and wall, as sorted disjoint AngleIntervals.
+//
+// Obstacles: each is a disc inflated to r2 = r_i + r_R + v_max,i t_s + margin
+// (the robot shrinks to a point, the obstacle may move anywhere within one
+// step). With reach L = |v| t_s, a heading is forbidden
+//   - `endpoint` (the authors' code): when the one-step end point lies inside
+//     the inflated disc, an arc of half-width acos((L^2 + d^2 - r2^2) / (2 L d));
+//   - `cone` (the paper's text): when the reach disc B(p, L) meets the
+//     inflated disc, the whole tangent cone of half-width asin(r2 / d).
+// If the robot centre is inside an inflated disc (d < r2) nothing is safe.
+//
+// Walls are exact segments: a heading is forbidden when the robot disc (radius
+// r_R + margin), moved along it for one step, would come closer to the
+// segment than its radius. See add_wall_arcs() for the geometry.
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/planner.hpp"
+#include "core/snapshot.hpp"
+#include "planners/vo/angle_intervals.hpp"
+
+namespace vomcts {
+
+enum class VoGeometry {
+  endpoint,  ///< the code's: the one-step end point must stay out of the inflated disc
+  cone,      ///< the text's: the whole tangent cone to a reachable inflated disc
+};
+
+/// "endpoint" / "cone"; throws vomcts::Error for anything else.
+VoGeometry vo_geometry_from_string(const std::string& name);
+
+struct VoSettings {
+  VoGeometry geometry = VoGeometry::endpoint;
+  double safety_margin = 0.0;  ///< m, added to every inflated radius and to the wall clearance
+  double obstacle_range = 5.0; ///< m, obstacles farther from the robot (centre to centre) are ignored
+};
+
+/// The world as VO sees it, in flat arrays filled once per planning call.
+struct VoWorld {
+  std::vector<double> x, y;     ///< m, obstacle centres
+  std::vector<double> radius;   ///< m, inflated radius r2 of each obstacle
+  std::vector<Segment> walls;   ///< every wall of the problem
+  double wall_clearance = 0.3;  ///< m, r_R + safety margin
+  VoGeometry geometry = VoGeometry::endpoint;
+
+  /// Fills from the snapshot: obstacles within settings.obstacle_range of the robot.
+  void build(const Snapshot& snapshot, const VoSettings& settings);
+  void clear();
+  void add_obstacle(const Vec2& centre, double inflated_radius);
+};
+
+/// VO-safe action headings for a robot at `position` that may turn within
+/// `window` and then moves with signed `speed` (m/s) for `dt` seconds. For a
+/// negative speed the robot moves along heading + pi, so the safe action
+/// headings are the safe motion directions turned by pi. Writes the safe set
+/// to `out`; returns true when some obstacle or wall constrained it (false
+/// means `out` is the whole window). Reuses `builder`'s storage.
+bool safe_headings(const VoWorld& world, const Vec2& position, const HeadingWindow& window,
+                   double speed, double dt, SafeSetBuilder& builder,
+                   std::vector<AngleInterval>& out);
+
+/// The VO picture of one robot state: safe headings for the forward speed
+/// v_max and for the backward speed (the action set's lowest, when < 0).
+struct VoHeadings {
+  std::vector<AngleInterval> forward;   ///< action headings safe at forward_speed
+  std::vector<AngleInterval> backward;  ///< action headings safe at backward_speed
+  double forward_speed = 0.0;           ///< m/s, v_max
+  double backward_speed = 0.0;          ///< m/s, < 0; 0 when the action set has no backward speed
+  bool constrained = false;             ///< some constraint cut either set
+  bool any_safe() const { return !forward.empty() || !backward.empty(); }
+};
+
+/// Reusable VO evaluator: computes VoHeadings for robot states of one planning call.
+class VelocityObstacles {
+ public:
+  /// Loads the world and the robot's speeds and turn limit from the snapshot.
+  void reset(const Snapshot& snapshot, const VoSettings& settings);
+  /// Safe headings for a robot at `position` with current `heading`.
+  void compute(const Vec2& position, double heading, VoHeadings& out);
+  const VoWorld& world() const { return world_; }
+  double max_turn() const { return max_turn_; }
+
+ private:
+  VoWorld world_;
+  SafeSetBuilder builder_;
+  double dt_ = 1.0;
+  double max_turn_ = 1.9;
+  double forward_speed_ = 0.3;
+  double backward_speed_ = -0.1;
+};
+
+/// The VO action set of §5 for a state whose VO picture is `vo`, with the
+/// robot at `heading`; `ordinary_offsets` / `ordinary_speeds` describe the
+/// ordinary action set (headings relative to the current one). Appends to `out`:
+///   - nothing constrains: the ordinary action set;
+///   - else forward_speed x `heading_count` headings spread over vo.forward,
+///     backward_speed x `heading_count` headings spread over vo.backward;
+///   - nothing safe either way: speed 0 x `heading_count` headings evenly
+///     around the full circle.
+/// `scratch` holds headings in between.
+void append_vo_actions(const VoHeadings& vo, double heading, int heading_count,
+                       const std::vector<double>& ordinary_offsets,
+                       const std::vector<double>& ordinary_speeds, std::vector<double>& scratch,
+                       std::vector<Action>& out);
+
+/// Appends the ordinary action set: speeds x wrap(heading + offsets), speeds outermost
+/// (the order of build_action_set()).
+void append_ordinary_actions(double heading, const std::vector<double>& offsets,
+                             const std::vector<double>& speeds, std::vector<Action>& out);
+
+/// Convenience for tests and tools: the VO action set of the snapshot's robot
+/// state (allocates; planners use VelocityObstacles and append_vo_actions).
+std::vector<Action> vo_action_set(const Snapshot& snapshot, const VoSettings& settings);
+
+/// The ordinary action set as heading offsets from the current heading and
+/// speeds; wrap(heading + offset) x speeds equals build_action_set().
+void ordinary_action_offsets(const Snapshot& snapshot, std::vector<double>& offsets,
+                             std::vector<double>& speeds);
+
+}  // namespace vomcts
