@@ -1,7 +1,9 @@
 #include "planners/registry.hpp"
 
 #include "core/error.hpp"
+#include "planners/mcts/mcts.hpp"
 #include "planners/simple.hpp"
+#include "planners/vo/vo_planner.hpp"
 
 namespace vomcts {
 
@@ -10,6 +12,8 @@ const std::vector<PlannerInfo>& planner_registry() {
     std::vector<PlannerInfo> all;
     // One line per planner family; each declares its own parameters.
     append_simple_planners(all);
+    append_mcts_planners(all);
+    append_vo_planners(all);
     return all;
   }();
   return registry;

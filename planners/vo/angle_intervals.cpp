@@ -106,13 +106,13 @@ double set_length(const std::vector<AngleInterval>& set) {
   return total;
 }
 
-double sample_in_set(const std::vector<AngleInterval>& set, Rng& rng) {
-  double u = rng.uniform() * set_length(set);
+double heading_at(const std::vector<AngleInterval>& set, double offset) {
+  double u = offset;
   for (const AngleInterval& i : set) {
     if (u < i.length()) return wrap_angle(i.lo + u);
     u -= i.length();
   }
-  return wrap_angle(set.back().hi);  // u reached the total by rounding
+  return wrap_angle(set.back().hi);  // offset reached the total (or rounding did)
 }
 
 void spread_headings(const std::vector<AngleInterval>& set, int count, std::vector<double>& out) {

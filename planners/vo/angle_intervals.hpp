@@ -67,8 +67,14 @@ bool set_contains(const std::vector<AngleInterval>& set, double heading, double 
 /// Total length of the set, rad.
 double set_length(const std::vector<AngleInterval>& set);
 
+/// The heading `offset` rad into the set, walking its intervals in order
+/// (offset in [0, set_length(set)]); the set must not be empty.
+double heading_at(const std::vector<AngleInterval>& set, double offset);
+
 /// A heading drawn uniformly over the set (by length); the set must not be empty.
-double sample_in_set(const std::vector<AngleInterval>& set, Rng& rng);
+inline double sample_in_set(const std::vector<AngleInterval>& set, Rng& rng) {
+  return heading_at(set, rng.uniform() * set_length(set));
+}
 
 /// Appends `count` headings spread over the set: each interval receives a
 /// share of `count` in proportion to its length (rounded cumulatively, so the

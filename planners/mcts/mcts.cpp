@@ -1,0 +1,313 @@
+#include "planners/mcts/mcts.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace vomcts {
+
+namespace {
+
+/// A state reached in the tree. Its actions are edges[first_edge, first_edge + edge_count).
+struct Node {
+  Vec2 position = Vec2::Zero();  ///< m
+  double heading = 0.0;          ///< rad
+  int first_edge = 0;
+  int edge_count = 0;
+  int untried = 0;  ///< edges never selected yet
+  int visits = 0;   ///< N(s)
+  int depth = 0;    ///< root 0
+};
+
+/// An action of a node with its statistics and, once tried, its transition.
+struct Edge {
+  Action action;
+  double q = 0.0;       ///< mean discounted return Q(s, a)
+  double reward = 0.0;  ///< reward of the (deterministic) transition, once tried
+  int visits = 0;       ///< N(s, a)
+  int child = -1;       ///< node reached, once tried and not terminal
+  bool terminal = false;
+};
+
+struct PathEntry {
+  int node = 0;
+  int edge = 0;
+};
+
+}  // namespace
+
+struct MctsPlanner::Search {
+  MctsSettings s;
+  PlanningModel model;
+  VelocityObstacles vo;
+  VoHeadings root_vo, node_vo, rollout_vo;  ///< scratch, reused
+  std::vector<Node> nodes;                  ///< the node pool: cleared per step, capacity kept
+  std::vector<Edge> edges;
+  std::vector<PathEntry> path;
+  std::vector<Action> actions;
+  std::vector<double> heading_scratch;
+  std::vector<double> offsets, speeds;  ///< the ordinary action set, relative to the heading
+  int heading_count = 11;
+  double max_turn = 1.9;
+  Vec2 goal = Vec2::Zero();
+  int deepest = 0;
+
+  /// Adds a node for (position, heading) with its action set; VO for it is
+  /// taken from `known` when given (the root's, computed once).
+  int add_node(const Vec2& position, double heading, int depth, const VoHeadings* known) {
+    actions.clear();
+    if (s.vo_tree) {
+      if (!known) {
+        vo.compute(position, heading, node_vo);
+        known = &node_vo;
+      }
+      append_vo_actions(*known, heading, heading_count, offsets, speeds, heading_scratch, actions);
+    } else {
+      append_ordinary_actions(heading, offsets, speeds, actions);
+    }
+    Node n;
+    n.position = position;
+    n.heading = heading;
+    n.first_edge = static_cast<int>(edges.size());
+    n.edge_count = n.untried = static_cast<int>(actions.size());
+    n.depth = depth;
+    for (const Action& a : actions) {
+      Edge e;
+      e.action = a;
+      edges.push_back(e);
+    }
+    nodes.push_back(n);
+    deepest = std::max(deepest, depth);
+    return static_cast<int>(nodes.size()) - 1;
+  }
+
+  /// Untried actions first, uniformly at random; then UCB1, exact ties broken at random.
+  int select(int node_index, Rng& rng) {
+    const Node& n = nodes[node_index];
+    const int begin = n.first_edge;
+    const int end = begin + n.edge_count;
+    if (n.untried > 0) {
+      auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(n.untried)));
+      for (int i = begin; i < end; ++i)
+        if (edges[i].visits == 0 && k-- == 0) return i;
+    }
+    const double log_n = std::log(static_cast<double>(n.visits));
+    double best = -std::numeric_limits<double>::infinity();
+    int choice = begin;
+    std::uint64_t ties = 0;
+    for (int i = begin; i < end; ++i) {
+      const Edge& e = edges[i];
+      const double u = e.q + s.c * std::sqrt(log_n / e.visits);
+      if (u > best) {
+        best = u;
+        choice = i;
+        ties = 1;
+      } else if (u == best && rng.below(++ties) == 0) {
+        choice = i;  // reservoir: each tied edge equally likely
+      }
+    }
+    return choice;
+  }
+
+  template <bool kVo>
+  double rollout(Vec2 position, double heading, int steps, Rng& rng) {
+    double value = 0.0;
+    double discount = 1.0;
+    const double min_speed = speeds.front();
+    const double max_speed = speeds.back();
+    for (int k = 0; k < steps; ++k) {
+      Action a;
+      if constexpr (kVo) {
+        vo.compute(position, heading, rollout_vo);
+        const double goal_direction =
+            std::atan2(goal.y() - position.y(), goal.x() - position.x());
+        a = sample_vo_action(rollout_vo, goal_direction, s.rollout, rng);
+      } else {
+        a = sample_free_action(position, heading, goal, max_turn, min_speed, max_speed, s.rollout,
+                               rng);
+      }
+      const StepOutcome o = model.step(position, heading, a);
+      value += discount * o.reward;
+      if (o.terminal) break;
+      discount *= s.gamma;
+    }
+    return value;
+  }
+
+  void simulate(Rng& rng) {
+    path.clear();
+    int node = 0;
+    double leaf = 0.0;  // return from below the last edge on the path
+    for (;;) {
+      if (nodes[node].depth >= s.depth) break;
+      const int e = select(node, rng);
+      path.push_back({node, e});
+      if (edges[e].visits == 0) {
+        // First try of this action: simulate its transition, add the node
+        // it leads to (the one node of this simulation), roll out from it.
+        --nodes[node].untried;
+        Vec2 position = nodes[node].position;
+        double heading = nodes[node].heading;
+        const int depth = nodes[node].depth + 1;
+        const StepOutcome o = model.step(position, heading, edges[e].action);
+        edges[e].reward = o.reward;
+        edges[e].terminal = o.terminal;
+        if (!o.terminal) {
+          edges[e].child = add_node(position, heading, depth, nullptr);
+          const int steps = s.depth - depth;
+          leaf = s.vo_rollout ? rollout<true>(position, heading, steps, rng)
+                              : rollout<false>(position, heading, steps, rng);
+        }
+        break;
+      }
+      if (edges[e].terminal) break;
+      node = edges[e].child;
+    }
+    double g = leaf;
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      Edge& e = edges[it->edge];
+      g = e.reward + s.gamma * g;
+      ++e.visits;
+      e.q += (g - e.q) / e.visits;
+      ++nodes[it->node].visits;
+    }
+  }
+};
+
+MctsPlanner::MctsPlanner(std::string name, const MctsSettings& settings)
+    : name_(std::move(name)), search_(std::make_unique<Search>()) {
+  search_->s = settings;
+}
+
+MctsPlanner::~MctsPlanner() = default;
+
+PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
+  Search& t = *search_;
+  const MctsSettings& s = t.s;
+  const ProblemSpec& spec = snapshot.spec();
+  t.model.build(snapshot, s.vo.obstacle_range);
+  t.vo.reset(snapshot, s.vo);
+  ordinary_action_offsets(snapshot, t.offsets, t.speeds);
+  t.heading_count = spec.action_space.heading_count;
+  t.max_turn = snapshot.max_turn();
+  t.goal = spec.goal;
+  t.deepest = 0;
+  t.nodes.clear();
+  t.edges.clear();
+  const bool anytime = s.time_budget > 0.0;
+  if (!anytime) {
+    // One node per simulation plus the root; grows only past the largest m seen.
+    const std::size_t per_node =
+        std::max(t.offsets.size() * t.speeds.size(), 2 * static_cast<std::size_t>(t.heading_count));
+    t.nodes.reserve(static_cast<std::size_t>(s.simulations) + 1);
+    t.edges.reserve((static_cast<std::size_t>(s.simulations) + 1) * per_node);
+  }
+  t.vo.compute(snapshot.robot.position, snapshot.robot.heading, t.root_vo);
+  t.add_node(snapshot.robot.position, snapshot.robot.heading, 0, &t.root_vo);
+
+  long simulations = 0;
+  if (anytime) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const std::chrono::duration<double> budget(s.time_budget);
+    do {
+      t.simulate(rng);
+      ++simulations;
+    } while (Clock::now() - start < budget);
+  } else {
+    for (; simulations < s.simulations; ++simulations) t.simulate(rng);
+  }
+
+  PlanResult result;
+  const Node& root = t.nodes.front();
+  const Edge* best = nullptr;
+  int safe = 0;
+  for (int i = root.first_edge; i < root.first_edge + root.edge_count; ++i) {
+    const Edge& e = t.edges[i];
+    result.stats.root_actions.push_back({e.action, e.q, e.visits});
+    const double v = e.action.speed;
+    safe += v == 0.0 || set_contains(v > 0.0 ? t.root_vo.forward : t.root_vo.backward,
+                                     e.action.heading, 1e-9);
+    if (e.visits > 0 &&
+        (!best || e.q > best->q || (e.q == best->q && e.visits > best->visits)))
+      best = &e;
+  }
+  result.action = best ? best->action : t.edges[root.first_edge].action;
+  auto& sc = result.stats.scalars;
+  sc["simulations"] = static_cast<double>(simulations);
+  sc["tree_size"] = static_cast<double>(t.nodes.size());
+  sc["tree_depth"] = t.deepest;
+  sc["root_actions"] = root.edge_count;
+  sc["safe_actions"] = safe;
+  sc["best_q"] = best ? best->q : 0.0;
+  sc["obstacles_modelled"] = static_cast<double>(t.model.obstacle_count());
+  result.stats.safe_forward = t.root_vo.forward;
+  result.stats.safe_backward = t.root_vo.backward;
+  result.stats.vo_computed = true;
+  return result;
+}
+
+std::vector<ParamSpec> mcts_param_specs() {
+  return {
+      ParamSpec::integer("simulations", 100, 1, 10000000, "m: simulations per step"),
+      ParamSpec::real("c", 10.0, 0.0, 1e9, "UCB1 exploration constant"),
+      ParamSpec::real("gamma", 0.7, 0.0, 1.0, "discount of simulated returns"),
+      ParamSpec::integer("depth", 100, 1, 100000, "steps per simulation: tree depth + rollout"),
+      ParamSpec::real("epsilon", 0.2, 0.0, 1.0,
+                      "rollout: probability of a uniform instead of a goal-directed action"),
+      ParamSpec::real("rollout_half_width", 1.0, 0.0, kPi,
+                      "rollout: rad, goal-directed headings lie within goal direction +- this"),
+      ParamSpec::real("obstacle_range", 5.0, 0.0, 1e6,
+                      "m: obstacles farther from the robot are left out of the model and VO"),
+      ParamSpec::choice("vo_geometry", "endpoint", {"endpoint", "cone"},
+                        "VO: endpoint (the authors' code) or cone (the paper's text)"),
+      ParamSpec::real("safety_margin", 0.0, 0.0, 10.0,
+                      "VO: m added to every inflated radius and to the wall clearance"),
+      ParamSpec::real("time_budget", 0.0, 0.0, 3600.0,
+                      "s per step; > 0 runs simulations until spent (anytime; not reproducible)"),
+  };
+}
+
+MctsSettings mcts_settings_from(const Params& p, bool vo_tree, bool vo_rollout) {
+  MctsSettings s;
+  s.simulations = static_cast<int>(p.integer("simulations"));
+  s.c = p.real("c");
+  s.gamma = p.real("gamma");
+  s.depth = static_cast<int>(p.integer("depth"));
+  s.rollout.epsilon = p.real("epsilon");
+  s.rollout.half_width = p.real("rollout_half_width");
+  s.vo.obstacle_range = p.real("obstacle_range");
+  s.vo.geometry = vo_geometry_from_string(p.text("vo_geometry"));
+  s.vo.safety_margin = p.real("safety_margin");
+  s.time_budget = p.real("time_budget");
+  s.vo_tree = vo_tree;
+  s.vo_rollout = vo_rollout;
+  return s;
+}
+
+void append_mcts_planners(std::vector<PlannerInfo>& out) {
+  struct Variant {
+    const char* name;
+    const char* doc;
+    bool tree;
+    bool rollout;
+  };
+  const Variant variants[] = {
+      {"mcts", "MCTS without VO (the paper's baseline)", false, false},
+      {"mcts_vo_tree", "MCTS with VO pruning tree actions (the paper's method)", true, false},
+      {"mcts_vo_rollout", "MCTS with VO in the rollout policy only", false, true},
+      {"mcts_vo2", "MCTS with VO in the tree and the rollout", true, true},
+  };
+  for (const Variant& v : variants) {
+    const std::string name = v.name;
+    const bool tree = v.tree;
+    const bool rollout = v.rollout;
+    out.push_back({name, v.doc, mcts_param_specs(), [name, tree, rollout](const Params& p) {
+                     return std::make_unique<MctsPlanner>(name,
+                                                          mcts_settings_from(p, tree, rollout));
+                   }});
+  }
+}
+
+}  // namespace vomcts
