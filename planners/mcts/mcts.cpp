@@ -249,7 +249,7 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
 }
 
 std::vector<ParamSpec> mcts_param_specs() {
-  return {
+  std::vector<ParamSpec> specs = {
       ParamSpec::integer("simulations", 100, 1, 10000000, "m: simulations per step"),
       ParamSpec::real("c", 10.0, 0.0, 1e9, "UCB1 exploration constant"),
       ParamSpec::real("gamma", 0.7, 0.0, 1.0, "discount of simulated returns"),
@@ -258,15 +258,11 @@ std::vector<ParamSpec> mcts_param_specs() {
                       "rollout: probability of a uniform instead of a goal-directed action"),
       ParamSpec::real("rollout_half_width", 1.0, 0.0, kPi,
                       "rollout: rad, goal-directed headings lie within goal direction +- this"),
-      ParamSpec::real("obstacle_range", 5.0, 0.0, 1e6,
-                      "m: obstacles farther from the robot are left out of the model and VO"),
-      ParamSpec::choice("vo_geometry", "endpoint", {"endpoint", "cone"},
-                        "VO: endpoint (the authors' code) or cone (the paper's text)"),
-      ParamSpec::real("safety_margin", 0.0, 0.0, 10.0,
-                      "VO: m added to every inflated radius and to the wall clearance"),
       ParamSpec::real("time_budget", 0.0, 0.0, 3600.0,
                       "s per step; > 0 runs simulations until spent (anytime; not reproducible)"),
   };
+  for (ParamSpec& p : vo_param_specs()) specs.push_back(std::move(p));
+  return specs;
 }
 
 MctsSettings mcts_settings_from(const Params& p, bool vo_tree, bool vo_rollout) {
@@ -277,9 +273,7 @@ MctsSettings mcts_settings_from(const Params& p, bool vo_tree, bool vo_rollout) 
   s.depth = static_cast<int>(p.integer("depth"));
   s.rollout.epsilon = p.real("epsilon");
   s.rollout.half_width = p.real("rollout_half_width");
-  s.vo.obstacle_range = p.real("obstacle_range");
-  s.vo.geometry = vo_geometry_from_string(p.text("vo_geometry"));
-  s.vo.safety_margin = p.real("safety_margin");
+  s.vo = vo_settings_from(p);
   s.time_budget = p.real("time_budget");
   s.vo_tree = vo_tree;
   s.vo_rollout = vo_rollout;

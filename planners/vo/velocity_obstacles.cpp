@@ -13,17 +13,42 @@ VoGeometry vo_geometry_from_string(const std::string& name) {
   throw Error(detail::concat("vo_geometry: '", name, "' is not one of endpoint | cone"));
 }
 
+std::vector<ParamSpec> vo_param_specs() {
+  return {
+      ParamSpec::choice("vo_geometry", "endpoint", {"endpoint", "cone"},
+                        "VO: endpoint (the authors' code) or cone (the paper's text)"),
+      ParamSpec::real("safety_margin", 0.0, 0.0, 10.0,
+                      "VO: m added to every inflated radius and to the wall clearance"),
+      ParamSpec::real("obstacle_range", 5.0, 0.0, 1e6,
+                      "m: obstacles farther from the robot are left out of the model and VO"),
+      ParamSpec::boolean("vo_inside_stops", false,
+                         "VO endpoint: robot inside an inflated disc -> nothing safe "
+                         "(Algorithm 1) instead of the code's end-point test"),
+  };
+}
+
+VoSettings vo_settings_from(const Params& p) {
+  VoSettings s;
+  s.geometry = vo_geometry_from_string(p.text("vo_geometry"));
+  s.safety_margin = p.real("safety_margin");
+  s.obstacle_range = p.real("obstacle_range");
+  s.inside_stops = p.boolean("vo_inside_stops");
+  return s;
+}
+
 void VoWorld::clear() {
   x.clear();
   y.clear();
   radius.clear();
+  body.clear();
   walls.clear();
 }
 
-void VoWorld::add_obstacle(const Vec2& centre, double inflated_radius) {
+void VoWorld::add_obstacle(const Vec2& centre, double inflated_radius, double body_radius) {
   x.push_back(centre.x());
   y.push_back(centre.y());
   radius.push_back(inflated_radius);
+  body.push_back(body_radius);
 }
 
 void VoWorld::build(const Snapshot& snapshot, const VoSettings& settings) {
@@ -33,11 +58,13 @@ void VoWorld::build(const Snapshot& snapshot, const VoSettings& settings) {
   const double range2 = settings.obstacle_range * settings.obstacle_range;
   for (const ObstacleView& o : snapshot.obstacles) {
     if ((o.position - robot.position).squaredNorm() > range2) continue;
-    add_obstacle(o.position, o.radius + robot.radius + o.max_speed * dt + settings.safety_margin);
+    const double body_radius = o.radius + robot.radius + settings.safety_margin;
+    add_obstacle(o.position, body_radius + o.max_speed * dt, body_radius);
   }
   walls.assign(snapshot.spec().walls.begin(), snapshot.spec().walls.end());
   wall_clearance = robot.radius + settings.safety_margin;
   geometry = settings.geometry;
+  inside_stops = settings.inside_stops;
 }
 
 namespace {
@@ -46,13 +73,14 @@ namespace {
 /// the open disc (c, radius): the angular extent, seen from p, of the disc
 /// cut to B(p, reach). Its edges are the tangents when the tangent points lie
 /// within reach, else the two points where the circles |x - p| = reach and
-/// |x - c| = radius cross. p must not be inside the disc.
+/// |x - c| = radius cross. Nothing is forbidden when p is inside the disc
+/// (callers decide that case).
 void forbid_capped_disc(const Vec2& p, const Vec2& c, double radius, double reach, double flip,
                         SafeSetBuilder& builder) {
   const Vec2 d = c - p;
   const double d2 = d.squaredNorm();
   const double reach_plus = reach + radius;
-  if (d2 >= reach_plus * reach_plus || d2 <= 0.0) return;
+  if (d2 >= reach_plus * reach_plus || d2 < radius * radius || d2 <= 0.0) return;
   const double dist = std::sqrt(d2);
   const double tangent2 = d2 - radius * radius;
   const double half = tangent2 <= reach * reach
@@ -116,24 +144,32 @@ bool safe_headings(const VoWorld& world, const Vec2& position, const HeadingWind
   const double px = position.x();
   const double py = position.y();
   const std::size_t n = world.x.size();
+  const bool endpoint = world.geometry == VoGeometry::endpoint;
+  const bool inside_stops = world.inside_stops || !endpoint;
   for (std::size_t i = 0; i < n && !builder.all_forbidden(); ++i) {
     const double dx = world.x[i] - px;
     const double dy = world.y[i] - py;
     const double d2 = dx * dx + dy * dy;
     const double r2 = world.radius[i];
-    if (d2 < r2 * r2) {
+    if (d2 < r2 * r2 && (inside_stops || !(reach > 0.0))) {
       builder.forbid_all();  // inside an inflated disc: Algorithm 1, line 11
       break;
     }
     const double reach_plus = reach + r2;
     if (d2 >= reach_plus * reach_plus) continue;  // B(p, reach) misses the inflated disc
     const double dist = std::sqrt(d2);
-    const double half =
-        world.geometry == VoGeometry::endpoint
-            // |p + reach u - c| < r2  <=>  cos(angle to c) > (reach^2 + d^2 - r2^2) / (2 reach d)
-            ? std::acos(std::clamp((reach * reach + d2 - r2 * r2) / (2.0 * reach * dist), -1.0, 1.0))
-            : std::asin(std::min(r2 / dist, 1.0));
-    builder.forbid(std::atan2(dy, dx) + flip, half);
+    const double direction = std::atan2(dy, dx) + flip;
+    if (endpoint) {
+      // |p + reach u - c| < r2  <=>  cos(angle to c) > (reach^2 + d^2 - r2^2) / (2 reach d).
+      // Inside the disc the bound goes negative (an arc wider than a half
+      // circle) and reaches -1 when the whole reach circle is inside.
+      builder.forbid(direction, std::acos(std::clamp((reach * reach + d2 - r2 * r2) /
+                                                         (2.0 * reach * dist), -1.0, 1.0)));
+      forbid_capped_disc(position, Vec2(world.x[i], world.y[i]), world.body[i], reach, flip,
+                         builder);
+    } else {
+      builder.forbid(direction, std::asin(std::min(r2 / dist, 1.0)));
+    }
   }
   for (const Segment& wall : world.walls) {
     if (builder.all_forbidden()) break;

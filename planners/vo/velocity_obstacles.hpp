@@ -7,18 +7,30 @@
 // (the robot shrinks to a point, the obstacle may move anywhere within one
 // step). With reach L = |v| t_s, a heading is forbidden
 //   - `endpoint` (the authors' code): when the one-step end point lies inside
-//     the inflated disc, an arc of half-width acos((L^2 + d^2 - r2^2) / (2 L d));
+//     the inflated disc, an arc of half-width acos((L^2 + d^2 - r2^2) / (2 L d)).
+//     In addition (not in the code) the robot disc's one-step path must not
+//     touch the obstacle's body disc as observed (radius r_i + r_R + margin):
+//     the end point alone lets a path cut through an obstacle mid-step when
+//     v_max,i t_s is small (static obstacles: r2 = r_i + r_R). With the
+//     paper's numbers the end-point test implies this one, so it never binds;
 //   - `cone` (the paper's text): when the reach disc B(p, L) meets the
 //     inflated disc, the whole tangent cone of half-width asin(r2 / d).
-// If the robot centre is inside an inflated disc (d < r2) nothing is safe.
+// Robot centre inside an inflated disc (d < r2): with `cone`, and with
+// `endpoint` when `inside_stops` is set (Algorithm 1, lines 10-11), nothing is
+// safe. Otherwise `endpoint` keeps deciding by the end point, as the authors'
+// code does (its circle-circle test forbids everything only when the whole
+// reach circle lies in the inflated disc, d + L <= r2): the headings that
+// lead out of the disc stay safe, so a robot an obstacle has come close to
+// can step away instead of waiting to be hit.
 //
 // Walls are exact segments: a heading is forbidden when the robot disc (radius
 // r_R + margin), moved along it for one step, would come closer to the
-// segment than its radius. See add_wall_arcs() for the geometry.
+// segment than its radius. See forbid_wall() in the .cpp for the geometry.
 #include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/params.hpp"
 #include "core/planner.hpp"
 #include "core/snapshot.hpp"
 #include "planners/vo/angle_intervals.hpp"
@@ -37,20 +49,29 @@ struct VoSettings {
   VoGeometry geometry = VoGeometry::endpoint;
   double safety_margin = 0.0;  ///< m, added to every inflated radius and to the wall clearance
   double obstacle_range = 5.0; ///< m, obstacles farther from the robot (centre to centre) are ignored
+  bool inside_stops = false;   ///< endpoint: robot inside an inflated disc -> nothing safe (Algorithm 1)
 };
+
+/// The parameters every VO-using planner declares: vo_geometry, safety_margin,
+/// obstacle_range, vo_inside_stops.
+std::vector<ParamSpec> vo_param_specs();
+/// Reads them back.
+VoSettings vo_settings_from(const Params& params);
 
 /// The world as VO sees it, in flat arrays filled once per planning call.
 struct VoWorld {
   std::vector<double> x, y;     ///< m, obstacle centres
   std::vector<double> radius;   ///< m, inflated radius r2 of each obstacle
+  std::vector<double> body;     ///< m, r_i + r_R + margin: the disc the path must not touch (endpoint)
   std::vector<Segment> walls;   ///< every wall of the problem
   double wall_clearance = 0.3;  ///< m, r_R + safety margin
   VoGeometry geometry = VoGeometry::endpoint;
+  bool inside_stops = false;    ///< see VoSettings::inside_stops (always so for cone)
 
   /// Fills from the snapshot: obstacles within settings.obstacle_range of the robot.
   void build(const Snapshot& snapshot, const VoSettings& settings);
   void clear();
-  void add_obstacle(const Vec2& centre, double inflated_radius);
+  void add_obstacle(const Vec2& centre, double inflated_radius, double body_radius);
 };
 
 /// VO-safe action headings for a robot at `position` that may turn within

@@ -11,9 +11,7 @@ namespace {
 class VoPlanner final : public Planner {
  public:
   explicit VoPlanner(const Params& p) {
-    settings_.geometry = vo_geometry_from_string(p.text("vo_geometry"));
-    settings_.safety_margin = p.real("safety_margin");
-    settings_.obstacle_range = p.real("obstacle_range");
+    settings_ = vo_settings_from(p);
     sampler_.epsilon = 0.0;
     sampler_.half_width = p.real("half_width");
     sampler_.attempts = static_cast<int>(p.integer("attempts"));
@@ -47,18 +45,13 @@ class VoPlanner final : public Planner {
 }  // namespace
 
 void append_vo_planners(std::vector<PlannerInfo>& out) {
-  out.push_back(
-      {"vo_planner", "reactive VO: a safe heading towards the goal each step (no search)",
-       {ParamSpec::choice("vo_geometry", "endpoint", {"endpoint", "cone"},
-                          "VO: endpoint (the authors' code) or cone (the paper's text)"),
-        ParamSpec::real("safety_margin", 0.0, 0.0, 10.0,
-                        "VO: m added to every inflated radius and to the wall clearance"),
-        ParamSpec::real("obstacle_range", 5.0, 0.0, 1e6, "m: obstacles farther away are ignored"),
-        ParamSpec::real("half_width", 1.0, 0.0, kPi,
-                        "rad: headings are drawn within goal direction +- this"),
-        ParamSpec::integer("attempts", 20, 1, 100000,
-                           "goal-directed draws before falling back to any safe interval")},
-       [](const Params& p) { return std::make_unique<VoPlanner>(p); }});
+  std::vector<ParamSpec> specs = vo_param_specs();
+  specs.push_back(ParamSpec::real("half_width", 1.0, 0.0, kPi,
+                                  "rad: headings are drawn within goal direction +- this"));
+  specs.push_back(ParamSpec::integer("attempts", 20, 1, 100000,
+                                     "goal-directed draws before falling back to any safe interval"));
+  out.push_back({"vo_planner", "reactive VO: a safe heading towards the goal each step (no search)",
+                 std::move(specs), [](const Params& p) { return std::make_unique<VoPlanner>(p); }});
 }
 
 }  // namespace vomcts

@@ -36,13 +36,13 @@ inline Action sample_free_action(const Vec2& position, double heading, const Vec
   return {speed, wrap_angle(heading + turn)};
 }
 
-/// The rollout policy with VO. With probability epsilon: uniform over the
-/// whole safe set (forward and backward headings, by length), at the speed
-/// of the set drawn from. Otherwise up to `attempts` headings uniform in goal
-/// direction +- delta; the first that is safe is taken with its set's speed
-/// (forward checked first). If none is, a safe interval is chosen uniformly
-/// and a heading uniformly inside it. With nothing safe: speed 0, a heading
-/// uniform on the circle.
+/// The rollout policy with VO. It samples from the forward safe headings at
+/// v_max when there are any, else from the backward ones at the backward
+/// speed (as the authors' code does), else stands still: speed 0, a heading
+/// uniform on the circle. With probability epsilon: a heading uniform over
+/// that set. Otherwise up to `attempts` headings uniform in goal direction
+/// +- delta, and the first inside the set is taken; if none is, a safe
+/// interval is chosen uniformly and a heading uniformly inside it.
 Action sample_vo_action(const VoHeadings& vo, double goal_direction, const SamplerSettings& s,
                         Rng& rng);
 

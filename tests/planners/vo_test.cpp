@@ -31,9 +31,14 @@ bool oracle_safe(const Config& c, double heading) {
   for (std::size_t i = 0; i < c.world.x.size(); ++i) {
     const Vec2 centre(c.world.x[i], c.world.y[i]);
     const double r2 = c.world.radius[i];
-    if ((centre - p).norm() < r2) return false;  // robot inside: nothing is safe
-    if (c.world.geometry == VoGeometry::endpoint) {
+    const double d = (centre - p).norm();
+    const bool endpoint = c.world.geometry == VoGeometry::endpoint;
+    if (d < r2 && (c.world.inside_stops || !endpoint)) return false;  // inside: nothing is safe
+    if (endpoint) {
       if ((end - centre).norm() < r2) return false;
+      // ... and the path must not touch the body disc (unless already in it).
+      if (d >= c.world.body[i] && distance_to_segment({p, end}, centre) < c.world.body[i])
+        return false;
     } else {
       // Cone: the disc is within reach and the ray along u passes through it.
       if ((centre - p).norm() >= reach + r2) continue;
@@ -76,6 +81,7 @@ std::string structure_error(const std::vector<AngleInterval>& set, const Heading
 Config random_config(Rng& rng, VoGeometry geometry) {
   Config c;
   c.world.geometry = geometry;
+  c.world.inside_stops = rng.bernoulli(0.5);
   c.position = Vec2(rng.uniform(0.0, 10.0), rng.uniform(0.0, 10.0));
   const double kind = rng.uniform();
   c.window.center = rng.uniform(-kPi, kPi);
@@ -92,7 +98,7 @@ Config random_config(Rng& rng, VoGeometry geometry) {
     // Mostly within reach of the robot, sometimes with the robot inside.
     const double d = std::max(0.0, r2 + rng.uniform(-0.1, 1.5));
     const double a = rng.uniform(-kPi, kPi);
-    c.world.add_obstacle(c.position + d * unit(a), r2);
+    c.world.add_obstacle(c.position + d * unit(a), r2, std::max(0.0, r2 - rng.uniform(0.0, 0.4)));
   }
   const int walls = static_cast<int>(rng.below(4));
   for (int i = 0; i < walls; ++i) {
@@ -176,7 +182,7 @@ Config single_obstacle(const Vec2& robot, double heading, const Vec2& obstacle, 
   c.position = robot;
   c.window = {heading, 1.9};
   c.speed = speed;
-  c.world.add_obstacle(obstacle, 0.2 + 0.3 + 0.2);  // r_i + r_R + v_max,i t_s = 0.7
+  c.world.add_obstacle(obstacle, 0.2 + 0.3 + 0.2, 0.5);  // r2 = r_i + r_R + v_max,i t_s = 0.7
   return c;
 }
 
@@ -236,14 +242,52 @@ TEST(VoCases, ObstacleBehindConstrainsOnlyBackward) {
   EXPECT_EQ(fwd.size(), 1u);
 }
 
-TEST(VoCases, RobotInsideInflatedDiscHasNothingSafe) {
+TEST(VoCases, EndpointGeometryStillForbidsCuttingThroughAStaticObstacle) {
+  // A static obstacle (r2 = r_i + r_R = 0.5) beside the path: the end point
+  // (5.3, 5) and the start are 0.5125 m from it, the midpoint only 0.49 m.
+  Config c;
+  c.position = {5, 5};
+  c.window = {0.0, 1.9};
+  c.world.add_obstacle({5.15, 5.49}, 0.5, 0.5);
+  const auto safe = run(c);
+  EXPECT_FALSE(set_contains(safe, 0.0));
+  EXPECT_TRUE(set_contains(safe, -0.5));
+}
+
+TEST(VoCases, RobotInsideInflatedDiscHasNothingSafeUnderAlgorithm1) {
   for (const VoGeometry g : {VoGeometry::endpoint, VoGeometry::cone}) {
     // d = 0.6 < r2 = 0.7, though the physical discs (0.5) do not touch.
-    EXPECT_TRUE(run(single_obstacle({5, 5}, 0.0, {5.6, 5}, 0.3, g)).empty());
-    EXPECT_TRUE(run(single_obstacle({5, 5}, 0.0, {5.6, 5}, -0.1, g)).empty());
+    Config ahead = single_obstacle({5, 5}, 0.0, {5.6, 5}, 0.3, g);
+    ahead.world.inside_stops = true;  // implied for cone
+    EXPECT_TRUE(run(ahead).empty());
+    ahead.speed = -0.1;
+    EXPECT_TRUE(run(ahead).empty());
     // Even with the obstacle behind.
-    EXPECT_TRUE(run(single_obstacle({5, 5}, 0.0, {4.4, 5}, 0.3, g)).empty());
+    Config behind = single_obstacle({5, 5}, 0.0, {4.4, 5}, 0.3, g);
+    behind.world.inside_stops = true;
+    EXPECT_TRUE(run(behind).empty());
+    if (g == VoGeometry::cone) {  // the cone is undefined inside: always nothing safe
+      behind.world.inside_stops = false;
+      EXPECT_TRUE(run(behind).empty());
+    }
   }
+}
+
+TEST(VoCases, EndpointInsideInflatedDiscKeepsTheWayOut) {
+  // The code's rule: d = 0.6 < r2 = 0.7, but end points 0.3 m away in
+  // directions away from the obstacle leave the disc. cos(half) =
+  // (0.09 + 0.36 - 0.49) / 0.36 = -1/9: a forbidden arc wider than a half circle.
+  const double half = std::acos(-1.0 / 9.0);
+  const auto ahead = run(single_obstacle({5, 5}, 0.0, {5.6, 5}, 0.3, VoGeometry::endpoint));
+  ASSERT_EQ(ahead.size(), 2u);
+  EXPECT_NEAR(ahead[0].hi, -half, 1e-12);
+  EXPECT_NEAR(ahead[1].lo, half, 1e-12);
+  const auto behind = run(single_obstacle({5, 5}, 0.0, {4.4, 5}, 0.3, VoGeometry::endpoint));
+  ASSERT_EQ(behind.size(), 1u);
+  EXPECT_NEAR(behind[0].lo, -(kPi - half), 1e-12);
+  EXPECT_NEAR(behind[0].hi, kPi - half, 1e-12);
+  const auto deep = run(single_obstacle({5, 5}, 0.0, {5.35, 5}, 0.3, VoGeometry::endpoint));
+  EXPECT_TRUE(deep.empty());  // d + L = 0.65 < r2: every end point is inside
 }
 
 TEST(VoCases, WallCornerForbidsBothFaces) {
@@ -340,8 +384,8 @@ TEST(VoCases, TouchingForbiddenArcsLeaveNoSliver) {
   c.position = {5, 5};
   c.window = {0.0, 1.9};
   const double half = std::acos((0.09 + 0.81 - 0.49) / (2 * 0.3 * 0.9));  // d 0.9, r2 0.7, L 0.3
-  c.world.add_obstacle(Vec2(5, 5) + 0.9 * unit(half), 0.7);
-  c.world.add_obstacle(Vec2(5, 5) + 0.9 * unit(-half), 0.7);
+  c.world.add_obstacle(Vec2(5, 5) + 0.9 * unit(half), 0.7, 0.5);
+  c.world.add_obstacle(Vec2(5, 5) + 0.9 * unit(-half), 0.7, 0.5);
   const auto safe = run(c);
   ASSERT_EQ(safe.size(), 2u);
   EXPECT_NEAR(safe[0].hi, -2 * half, 1e-12);
