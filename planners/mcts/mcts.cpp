@@ -119,7 +119,7 @@ struct MctsPlanner::Search {
     for (int k = 0; k < steps; ++k) {
       Action a;
       if constexpr (kVo) {
-        vo.compute(position, heading, rollout_vo);
+        vo.compute_forward_first(position, heading, rollout_vo);
         const double goal_direction =
             std::atan2(goal.y() - position.y(), goal.x() - position.x());
         a = sample_vo_action(rollout_vo, goal_direction, s.rollout, rng);

@@ -195,12 +195,22 @@ void VelocityObstacles::reset(const Snapshot& snapshot, const VoSettings& settin
 }
 
 void VelocityObstacles::compute(const Vec2& position, double heading, VoHeadings& out) {
+  compute_sets(position, heading, false, out);
+}
+
+void VelocityObstacles::compute_forward_first(const Vec2& position, double heading,
+                                              VoHeadings& out) {
+  compute_sets(position, heading, true, out);
+}
+
+void VelocityObstacles::compute_sets(const Vec2& position, double heading, bool forward_first,
+                                     VoHeadings& out) {
   const HeadingWindow window{heading, max_turn_};
   out.forward_speed = forward_speed_;
   out.backward_speed = backward_speed_;
   bool constrained = safe_headings(world_, position, window, forward_speed_, dt_, builder_,
                                    out.forward);
-  if (backward_speed_ < 0.0) {
+  if (backward_speed_ < 0.0 && !(forward_first && !out.forward.empty())) {
     constrained = safe_headings(world_, position, window, backward_speed_, dt_, builder_,
                                 out.backward) ||
                   constrained;

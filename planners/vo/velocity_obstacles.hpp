@@ -102,10 +102,14 @@ class VelocityObstacles {
   void reset(const Snapshot& snapshot, const VoSettings& settings);
   /// Safe headings for a robot at `position` with current `heading`.
   void compute(const Vec2& position, double heading, VoHeadings& out);
+  /// The same, except that the backward set is computed only when no forward
+  /// heading is safe (else left empty): all that sample_vo_action() needs.
+  void compute_forward_first(const Vec2& position, double heading, VoHeadings& out);
   const VoWorld& world() const { return world_; }
   double max_turn() const { return max_turn_; }
 
  private:
+  void compute_sets(const Vec2& position, double heading, bool forward_first, VoHeadings& out);
   VoWorld world_;
   SafeSetBuilder builder_;
   double dt_ = 1.0;
