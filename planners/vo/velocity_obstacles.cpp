@@ -58,11 +58,11 @@ void VoWorld::build(const Snapshot& snapshot, const VoSettings& settings) {
   const double range2 = settings.obstacle_range * settings.obstacle_range;
   for (const ObstacleView& o : snapshot.obstacles) {
     if ((o.position - robot.position).squaredNorm() > range2) continue;
-    const double body_radius = o.radius + robot.radius + settings.safety_margin;
+    const double body_radius = o.radius + robot.radius + settings.safety_margin + kVoSlack;
     add_obstacle(o.position, body_radius + o.max_speed * dt, body_radius);
   }
   walls.assign(snapshot.spec().walls.begin(), snapshot.spec().walls.end());
-  wall_clearance = robot.radius + settings.safety_margin;
+  wall_clearance = robot.radius + settings.safety_margin + kVoSlack;
   geometry = settings.geometry;
   inside_stops = settings.inside_stops;
 }

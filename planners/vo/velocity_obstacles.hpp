@@ -37,6 +37,12 @@
 
 namespace vomcts {
 
+/// m added to every VO radius built from a snapshot. The simulator's contact
+/// test runs in single precision, so discs within float rounding (~1e-6 m at
+/// map scale) of touching count as touching; a heading at the very edge of a
+/// safe interval must not end there.
+inline constexpr double kVoSlack = 1e-5;
+
 enum class VoGeometry {
   endpoint,  ///< the code's: the one-step end point must stay out of the inflated disc
   cone,      ///< the text's: the whole tangent cone to a reachable inflated disc
@@ -68,7 +74,8 @@ struct VoWorld {
   VoGeometry geometry = VoGeometry::endpoint;
   bool inside_stops = false;    ///< see VoSettings::inside_stops (always so for cone)
 
-  /// Fills from the snapshot: obstacles within settings.obstacle_range of the robot.
+  /// Fills from the snapshot: obstacles within settings.obstacle_range of the
+  /// robot; every radius and the wall clearance include kVoSlack.
   void build(const Snapshot& snapshot, const VoSettings& settings);
   void clear();
   void add_obstacle(const Vec2& centre, double inflated_radius, double body_radius);
