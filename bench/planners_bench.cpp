@@ -5,10 +5,13 @@
 //
 // Each benchmark iteration is one plan() call on the next snapshot of the set
 // (round robin), with an Rng derived from (1, "bench", iteration). Besides
-// Google Benchmark's mean it reports the median of the per-call times
-// (counter median_us), and a table against the reference's medians
-// (REFERENCE.md §7) at the end.
+// Google Benchmark's mean it reports the median of the per-call wall times
+// (counter median_us) and of the per-call thread CPU times (median_cpu_us:
+// what the call costs when other processes share the cores), and a table
+// against the reference's medians (REFERENCE.md §7) at the end.
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -60,9 +63,21 @@ const SnapshotSet& snapshot_set() {
 struct Result {
   std::string planner;
   int m = 0;
-  double median_us = 0.0;
-  double mean_simulations = 0.0;
+  double median_us = 0.0;      ///< wall clock
+  double median_cpu_us = 0.0;  ///< this thread's CPU time
 };
+
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+double median(std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 std::vector<Result>& results() {
   static std::vector<Result> r;
   return r;
@@ -73,28 +88,29 @@ void bench_planner(benchmark::State& state, const std::string& name, int simulat
   Params params = default_params(name);
   if (simulations > 0) params.set("simulations", std::to_string(simulations));
   const auto planner = make_planner(name, params);
-  std::vector<double> times;
-  double sims = 0.0;
+  std::vector<double> times, cpu_times;
   std::uint64_t i = 0;
   for (auto _ : state) {
     const Snapshot& snap = set.snapshots[i % set.snapshots.size()];
     Rng rng(derive_seed(1, "bench", i));
+    const double c0 = thread_cpu_us();
     const auto t0 = std::chrono::steady_clock::now();
     PlanResult r = planner->plan(snap, rng);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = thread_cpu_us();
     benchmark::DoNotOptimize(r.action);
     times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    const auto it = r.stats.scalars.find("simulations");
-    sims += it == r.stats.scalars.end() ? 0.0 : it->second;
+    cpu_times.push_back(c1 - c0);
     ++i;
   }
-  std::sort(times.begin(), times.end());
-  const double median = times.empty() ? 0.0 : times[times.size() / 2];
-  state.counters["median_us"] = median;
+  const double wall = median(times);
+  const double cpu = median(cpu_times);
+  state.counters["median_us"] = wall;
+  state.counters["median_cpu_us"] = cpu;
   state.counters["snapshots"] = static_cast<double>(set.snapshots.size());
   // Google Benchmark calls this several times while it sizes the run: the
   // last (longest) call is the one to keep.
-  const Result r{name, simulations, median, i ? sims / static_cast<double>(i) : 0.0};
+  const Result r{name, simulations, wall, cpu};
   auto& all = results();
   const auto same = std::find_if(all.begin(), all.end(), [&](const Result& x) {
     return x.planner == name && x.m == simulations;
@@ -138,7 +154,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
-  std::printf("\n| planner | m | median us/step | mean simulations | reference ms/step | speed-up |\n");
+  std::printf("\n| planner | m | median us/step (wall) | median us/step (CPU) | reference ms/step | "
+              "speed-up (wall) |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (const Result& r : results()) {
     const double ref = reference_ms(r.planner, r.m);
@@ -151,8 +168,8 @@ int main(int argc, char** argv) {
       std::snprintf(rf, sizeof rf, "-");
       std::snprintf(sp, sizeof sp, "-");
     }
-    std::printf("| %s | %s | %.1f | %.0f | %s | %s |\n", r.planner.c_str(), m, r.median_us,
-                r.mean_simulations, rf, sp);
+    std::printf("| %s | %s | %.1f | %.1f | %s | %s |\n", r.planner.c_str(), m, r.median_us,
+                r.median_cpu_us, rf, sp);
   }
   return 0;
 }
