@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "render/gif.hpp"
 #include "render/png.hpp"
 #include "render/replay.hpp"
