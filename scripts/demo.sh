@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p out
-build/tools/vomcts run scenarios/paper.yaml --seed 1 --out out/paper.json "$@"
+build/tools/vomcts run scenarios/paper.yaml --seed 1 --out out/paper.json --gif out/paper.gif --overlay vo,radii "$@"

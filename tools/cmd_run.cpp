@@ -4,6 +4,7 @@
 #include "planners/registry.hpp"
 #include "sim/episode.hpp"
 #include "tools/commands.hpp"
+#include "tools/render_flags.hpp"
 #include "tools/run_setup.hpp"
 
 namespace vomcts::cli {
@@ -17,6 +18,7 @@ struct RunArgs {
   bool seed_given = false;
   std::string out;
   int max_steps = 0;
+  RenderFlags render;
 };
 }  // namespace
 
@@ -31,6 +33,7 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->add_option("--out", args.out, "write the episode record (JSON) here");
   cmd->add_option("--max-steps", args.max_steps, "override the scenario's step limit")
       ->check(CLI::Range(1, 10000000));
+  add_render_flags(*cmd, args.render);
   cmd->callback([&chosen] {
     chosen = [] {
       const Scenario scenario = load_scenario(args.scenario);
@@ -43,6 +46,7 @@ void add_run_command(CLI::App& app, Action& chosen) {
       options.max_steps = args.max_steps;
       const EpisodeRecord record = run_episode(scenario, *planner, options);
       if (!args.out.empty()) write_record(record, args.out);
+      write_render_outputs(record, args.render);
       std::cout << one_line_summary(record) << "\n";
       return 0;
     };

@@ -66,6 +66,25 @@ TEST_F(Cli, ReplayWritesTheGifAndFramesOfTheRecord) {
                 gif.frames[k]);
 }
 
+TEST_F(Cli, ReplayOfARecordEqualsWhatRunRendered) {
+  const std::string scenario = std::string(VOMCTS_SOURCE_DIR) + "/scenarios/paper.yaml";
+  ASSERT_EQ(vomcts("run '" + scenario + "' --planner mcts_vo_tree --set simulations=10 --seed 2 "
+                   "--max-steps 30 --out '" + file("e.json") + "' --gif '" + file("run.gif") +
+                   "' --frames '" + file("run_frames") + "' --overlay vo,tree,radii"),
+            0);
+  ASSERT_EQ(vomcts("replay '" + file("e.json") + "' --gif '" + file("replay.gif") + "' --frames '" +
+                   file("replay_frames") + "' --overlay vo,tree,radii"),
+            0);
+  EXPECT_EQ(read_text_file(file("run.gif")), read_text_file(file("replay.gif")));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(file("run_frames"))) {
+    EXPECT_EQ(read_text_file(e.path().string()),
+              read_text_file(file("replay_frames/" + e.path().filename().string())));
+    ++frames;
+  }
+  EXPECT_GE(frames, 2);
+}
+
 TEST_F(Cli, ReplaySizeOptionSetsTheFrameSize) {
   write_record(testing::moving_record(2), file("e.json"));
   ASSERT_EQ(vomcts("replay '" + file("e.json") + "' --gif '" + file("e.gif") + "' --size 320x200"),
