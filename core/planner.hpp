@@ -34,7 +34,7 @@ struct RootActionStat {
 struct PlanStats {
   std::map<std::string, double> scalars;
   std::vector<AngleInterval> safe_forward;   ///< VO-safe headings at v_max, if computed
-  std::vector<AngleInterval> safe_backward;  ///< VO-safe headings at the backward speed
+  std::vector<AngleInterval> safe_backward;  ///< VO-safe action headings at the backward speed (the robot moves along heading + pi)
   bool vo_computed = false;                  ///< the two lists above are meaningful
   std::vector<RootActionStat> root_actions;
 };
