@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 #include "sweep/figures.hpp"
 #include "sweep/runner.hpp"
@@ -57,12 +58,12 @@ TEST(Report, DrawsEveryFigureSetAsPng) {
   if (shell("gnuplot --version").second != 0) GTEST_SKIP() << "gnuplot not installed";
   ScratchDir dir("figures");
   make_sweep(dir / "out",
-             "report:\n  figures:\n    - {name: moving, planners: [straight]}\n"
-             "    - {name: still, title: Standing, planners: [stop_long, stop], no_band: [stop]}\n");
+             "report:\n  figures:\n    - {name: tree, planners: [mcts_vo_tree]}\n"
+             "    - {name: both, title: Both, planners: [mcts_vo_tree, mcts], no_band: [mcts]}\n");
   const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report " + dir / "out");
   ASSERT_EQ(rc, 0) << out;
-  EXPECT_NE(out.find("| paper | straight |"), std::string::npos) << out;  // the printed table
-  for (const char* set : {"moving", "still"})
+  EXPECT_NE(out.find("| paper | mcts_vo_tree | 5 | 3 |"), std::string::npos) << out;  // the printed table
+  for (const char* set : {"tree", "both"})
     for (const char* metric : {"collision", "return", "success", "time"}) {
       const std::string png = dir / ("out/figures/paper/" + std::string(set) + "_" + metric + ".png");
       ASSERT_TRUE(fs::exists(png)) << png;
@@ -71,13 +72,41 @@ TEST(Report, DrawsEveryFigureSetAsPng) {
       EXPECT_LT(fs::file_size(png), 200000u) << png;
       EXPECT_FALSE(fs::exists(png + ".tmp"));
     }
-  // The data behind the lines: baselines flat over the x range.
-  EXPECT_TRUE(fs::exists(dir / "out/figures/paper/data/still_stop.dat"));
+  // The data behind the lines: one row per m, sorted by m.
+  const std::string dat = read_text_file(dir / "out/figures/paper/data/both_mcts.dat");
+  EXPECT_EQ(dat.find("\n5 "), dat.find('\n'));
+  EXPECT_NE(dat.find("\n10 "), std::string::npos) << dat;
   // no_band drops only that planner's return band.
-  const std::string gp = read_text_file(dir / "out/figures/paper/still.gp");
-  EXPECT_EQ(gp.find("still_stop.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("still_stop_long.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("still_stop.dat' using 1:10:11"), std::string::npos) << gp;  // rates keep theirs
+  const std::string gp = read_text_file(dir / "out/figures/paper/both.gp");
+  EXPECT_EQ(gp.find("both_mcts.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("both_mcts_vo_tree.dat' using 1:($4-$5):($4+$5)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("both_mcts.dat' using 1:10:11"), std::string::npos) << gp;  // rates keep theirs
+}
+
+TEST(Report, PlannersWithoutTheXParameterAreFlatOverTheXRange) {
+  if (shell("gnuplot --version").second != 0) GTEST_SKIP() << "gnuplot not installed";
+  ScratchDir dir("flat");
+  SweepOptions o;
+  o.out_dir = dir / "out";
+  o.progress = false;
+  run_sweep(parse_sweep("scenarios: [" + test::paper_scenario() +
+                            "]\nseeds: [1, 2]\nplanners:\n  - {name: mcts, grid: {simulations: [4, "
+                            "8]}, max_steps: 20}\n  - vo_planner\n",
+                        "flat.yaml", "."),
+            o);
+  const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report " + dir / "out");
+  ASSERT_EQ(rc, 0) << out;
+  std::istringstream dat(read_text_file(dir / "out/figures/paper/data/all_vo_planner.dat"));
+  std::string header, first, second, extra;
+  std::getline(dat, header);
+  std::getline(dat, first);
+  std::getline(dat, second);
+  EXPECT_FALSE(std::getline(dat, extra));
+  EXPECT_EQ(first.rfind("4 ", 0), 0u) << first;   // from the smallest m ...
+  EXPECT_EQ(second.rfind("8 ", 0), 0u) << second;  // ... to the largest, same values
+  EXPECT_EQ(first.substr(first.find(' ')), second.substr(second.find(' ')));
+  EXPECT_NE(read_text_file(dir / "out/figures/paper/all.gp").find("all_vo_planner.dat' using 1:3 with lines dt 2"),
+            std::string::npos);
 }
 
 TEST(Report, MissingFolderIsAClearError) {

@@ -74,8 +74,8 @@ TEST(SweepRunner, RowsCarryTheCellAndTheEpisode) {
     EXPECT_EQ(r["hash"].get<std::string>().size(), 16u);
     EXPECT_TRUE(r.contains("params") && r.contains("grid") && r.contains("config"));
     EXPECT_FALSE(r.contains("record"));
-    if (r["planner"] == "stop") {
-      EXPECT_LE(r["steps"].get<int>(), 10);
+    if (r["planner"] == "mcts") {
+      EXPECT_LE(r["steps"].get<int>(), 60);
     }
   }
 }
@@ -144,12 +144,12 @@ TEST(SweepRunner, RefusesToResumeACellRunWithOtherSettings) {
   ScratchDir dir("settings");
   run(test::tiny_spec(), dir / "out", 2);
   std::string changed = test::tiny_spec();
-  changed.replace(changed.find("max_steps: 40"), 13, "max_steps: 41");
+  changed.replace(changed.find("max_steps: 60"), 13, "max_steps: 61");
   try {
     run(changed, dir / "out", 2);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("stop_long/-/"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("paper/mcts/simulations="), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("other settings"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_rows(dir / "out/episodes.jsonl").rows.size(), 12u);  // untouched
@@ -188,9 +188,9 @@ TEST(SweepRunner, RowsMatchVomctsRunOfTheSameCell) {
   ScratchDir dir("rerun");
   run(test::tiny_spec(), dir / "out", 2);
   for (const auto& r : read_rows(dir / "out/episodes.jsonl").rows) {
-    if (r["key"] != "paper/straight/slow_down=false/2") continue;
+    if (r["key"] != "paper/mcts/simulations=10/2") continue;
     ASSERT_EQ(test::run_cli("run " + test::paper_scenario() +
-                            " --planner straight --set slow_down=false --seed 2 --out " +
+                            " --planner mcts --set simulations=10 --seed 2 --max-steps 60 --out " +
                             dir / "one.json"),
               0);
     EXPECT_EQ(hash_hex(read_record(dir / "one.json").summary.hash), r["hash"].get<std::string>());

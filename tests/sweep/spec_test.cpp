@@ -18,22 +18,25 @@ Sweep parse(const std::string& yaml) { return parse_sweep(yaml, "spec.yaml", "."
 
 TEST(SweepSpec, ExpandsScenariosPlannersGridsAndSeedsInSpecOrder) {
   const Sweep s = parse(test::tiny_spec());
-  ASSERT_EQ(s.cells.size(), 12u);  // (2 grid points + 1 + 1) x 3 seeds
-  EXPECT_EQ(s.cells[0].key, "paper/straight/slow_down=true/3");
-  EXPECT_EQ(s.cells[1].key, "paper/straight/slow_down=true/1");
-  EXPECT_EQ(s.cells[3].key, "paper/straight/slow_down=false/3");
-  EXPECT_EQ(s.cells[6].key, "paper/stop_long/-/3");
-  EXPECT_EQ(s.cells[11].key, "paper/stop/-/2");
-  EXPECT_EQ(s.cells[3].params.text("slow_down"), "false");
-  EXPECT_EQ(s.cells[3].grid.at("slow_down"), "false");
-  EXPECT_EQ(s.cells[6].max_steps, 40);
+  ASSERT_EQ(s.cells.size(), 12u);  // 2 planners x 2 grid points x 3 seeds
+  EXPECT_EQ(s.cells[0].key, "paper/mcts_vo_tree/simulations=5/3");
+  EXPECT_EQ(s.cells[1].key, "paper/mcts_vo_tree/simulations=5/1");
+  EXPECT_EQ(s.cells[3].key, "paper/mcts_vo_tree/simulations=10/3");
+  EXPECT_EQ(s.cells[6].key, "paper/mcts/simulations=5/3");
+  EXPECT_EQ(s.cells[11].key, "paper/mcts/simulations=10/2");
+  EXPECT_EQ(s.cells[3].params.integer("simulations"), 10);
+  EXPECT_EQ(s.cells[3].grid.at("simulations"), "10");
+  EXPECT_EQ(s.cells[6].max_steps, 60);
+  EXPECT_EQ(s.cells[0].max_steps, 0);
   EXPECT_EQ(s.cells[1].seed, 1u);
   EXPECT_EQ(s.cells[1].seed_index, 1);
   std::set<std::string> keys;
   for (const Cell& c : s.cells) EXPECT_TRUE(keys.insert(c.key).second) << c.key;
   // One scenario object serves every cell of an entry without playback.
   EXPECT_EQ(s.cells[0].world.get(), s.cells[11].world.get());
-  EXPECT_EQ(s.report.x, "slow_down");  // the only grid parameter
+  EXPECT_EQ(s.report.x, "simulations");  // the only grid parameter
+  ASSERT_EQ(s.planners.size(), 2u);
+  EXPECT_TRUE(s.planners[1].has_x);
 }
 
 TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
@@ -42,7 +45,10 @@ TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
   for (std::size_t i = 0; i < a.cells.size(); ++i) EXPECT_EQ(a.cells[i].config, b.cells[i].config);
   // The same planner and seed with other parameters or step limits: other configs.
   EXPECT_NE(a.cells[0].config, a.cells[3].config);
-  EXPECT_NE(a.cells[6].config, a.cells[9].config);
+  std::string capped = test::tiny_spec();
+  capped.replace(capped.find("max_steps: 60"), 13, "max_steps: 61");
+  EXPECT_NE(a.cells[6].config, parse(capped).cells[6].config);
+  EXPECT_EQ(a.cells[0].config, parse(capped).cells[0].config);
   // Seeds are part of the key, not of the config.
   EXPECT_EQ(a.cells[0].config, a.cells[1].config);
   // An override changes the scenario and so the config.
@@ -65,14 +71,16 @@ TEST(SweepSpec, SeedForms) {
 }
 
 TEST(SweepSpec, GridIsACartesianProductLastKeyFastest) {
-  // straight has one parameter; a two-key grid needs two parameters, so use the
-  // same key twice through two entries and check the product on one key.
   const Sweep s = parse("scenarios: [" + paper_scenario() +
-                        "]\nseeds: [1]\nplanners:\n  - {name: straight, grid: {slow_down: [false, "
-                        "true]}}\n");
-  ASSERT_EQ(s.cells.size(), 2u);
-  EXPECT_EQ(s.cells[0].grid.at("slow_down"), "false");
-  EXPECT_EQ(s.cells[1].grid.at("slow_down"), "true");
+                        "]\nseeds: [1]\nplanners:\n  - {name: mcts, params: {c: 5}, grid: "
+                        "{simulations: [10, 20], vo_geometry: [endpoint, cone]}}\n");
+  ASSERT_EQ(s.cells.size(), 4u);
+  EXPECT_EQ(s.cells[0].key, "paper/mcts/simulations=10,vo_geometry=endpoint/1");
+  EXPECT_EQ(s.cells[1].key, "paper/mcts/simulations=10,vo_geometry=cone/1");
+  EXPECT_EQ(s.cells[2].key, "paper/mcts/simulations=20,vo_geometry=endpoint/1");
+  EXPECT_EQ(s.cells[3].params.text("vo_geometry"), "cone");
+  EXPECT_EQ(s.cells[3].params.real("c"), 5.0);  // fixed params apply to every point
+  EXPECT_EQ(s.report.x, "");  // two grid keys: no default x axis
 }
 
 TEST(SweepSpec, ScenarioOverridesMergeIntoTheFile) {

@@ -35,22 +35,19 @@ class ScratchDir {
 
 inline std::string paper_scenario() { return std::string(VOMCTS_SOURCE_DIR) + "/scenarios/paper.yaml"; }
 
-/// 2 planners x 2 grid values x 3 seeds = 12 cells. The straight entries differ in
-/// slow_down and so in their planner parameters, stop stands still (its episodes
-/// end when an obstacle walks into it), so outcomes and returns vary over seeds.
+/// 2 planners x 2 m x 3 seeds = 12 cells: MCTS with VO in the tree and plain
+/// MCTS (capped at 60 steps), both drawing from the planner's Rng every step,
+/// so thread scheduling would show if it leaked into results.
 inline std::string tiny_spec() {
   return "name: tiny\n"
          "scenarios: [" + paper_scenario() + "]\n"
          "seeds: [3, 1, 2]\n"
          "planners:\n"
-         "  - name: straight\n"
-         "    grid: {slow_down: [true, false]}\n"
-         "  - name: stop\n"
-         "    label: stop_long\n"
-         "    grid: {}\n"
-         "    max_steps: 40\n"
-         "  - name: stop\n"
-         "    max_steps: 10\n";
+         "  - name: mcts_vo_tree\n"
+         "    grid: {simulations: [5, 10]}\n"
+         "  - name: mcts\n"
+         "    grid: {simulations: [5, 10]}\n"
+         "    max_steps: 60\n";
 }
 
 inline void write_text(const std::string& path, const std::string& text) {
