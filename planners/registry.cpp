@@ -1,6 +1,8 @@
 #include "planners/registry.hpp"
 
 #include "core/error.hpp"
+#include "planners/dwa.hpp"
+#include "planners/nmpc.hpp"
 #include "planners/simple.hpp"
 
 namespace vomcts {
@@ -10,6 +12,8 @@ const std::vector<PlannerInfo>& planner_registry() {
     std::vector<PlannerInfo> all;
     // One line per planner family; each declares its own parameters.
     append_simple_planners(all);
+    append_dwa_planners(all);
+    append_nmpc_planners(all);
     return all;
   }();
   return registry;

@@ -1,0 +1,278 @@
+#include "planners/dwa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace vomcts {
+
+namespace {
+
+// The authors' adaptation (§6, EnvConfig of their code): acceleration limits,
+// resolutions, rollout length and cost constants of `cost: reference`.
+constexpr double kReferenceMaxAccel = 6.0;                   // m/s^2
+constexpr double kReferenceMaxYawAccel = 40.0 * kPi / 180.0;  // rad/s^2 (0.698)
+constexpr double kReferenceSpeedResolution = 0.1;            // m/s
+constexpr double kReferenceYawDivisions = 11.0;              // resolution = omega_max / 11
+constexpr int kReferenceRolloutSteps = 101;                  // "while time <= 100 dt"
+constexpr double kReferencePenalty = 100.0;                  // any predicted collision
+constexpr double kReferenceGoalCost = -100.0;                // rollout ends on the goal
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// The (speed, yaw rate) window: the robot's limits intersected with what the
+/// acceleration limits reach from the current pair within one step.
+struct Window {
+  double v_lo = 0.0, v_hi = 0.0;  ///< m/s
+  double w_lo = 0.0, w_hi = 0.0;  ///< rad/s
+};
+
+Window dynamic_window(const RobotState& robot, double yaw_rate, double dt, double max_accel,
+                      double max_yaw_accel) {
+  Window w;
+  w.v_lo = std::max(robot.min_speed, robot.speed - max_accel * dt);
+  w.v_hi = std::min(robot.max_speed, robot.speed + max_accel * dt);
+  w.w_lo = std::max(-robot.max_turn_rate, yaw_rate - max_yaw_accel * dt);
+  w.w_hi = std::min(robot.max_turn_rate, yaw_rate + max_yaw_accel * dt);
+  // A current pair outside the limits (e.g. a speed set by a different
+  // planner) can leave the window empty: fall back to the nearest limit.
+  if (w.v_lo > w.v_hi) w.v_lo = w.v_hi = std::clamp(robot.speed, robot.min_speed, robot.max_speed);
+  if (w.w_lo > w.w_hi)
+    w.w_lo = w.w_hi = std::clamp(yaw_rate, -robot.max_turn_rate, robot.max_turn_rate);
+  return w;
+}
+
+/// lo, lo + res, ... up to hi, and hi itself: both window edges are sampled.
+std::vector<double> inclusive_grid(double lo, double hi, double res) {
+  std::vector<double> v;
+  const int n = static_cast<int>(std::floor((hi - lo) / res + 1e-9));
+  for (int i = 0; i <= n; ++i) v.push_back(lo + i * res);
+  if (hi - v.back() > 1e-9 * std::max(1.0, std::abs(hi))) v.push_back(hi);
+  return v;
+}
+
+/// numpy.arange(lo, hi, step): ceil((hi - lo) / step) values, hi excluded.
+/// This is how the authors' code loses v = 0.3 (§6).
+std::vector<double> numpy_arange(double lo, double hi, double step) {
+  std::vector<double> v;
+  const double n = std::ceil((hi - lo) / step);
+  for (int i = 0; i < static_cast<int>(n); ++i) v.push_back(lo + i * step);
+  return v;
+}
+
+/// Surface gap between the robot disc swept from a to b and every obstacle
+/// disc and wall (negative when they overlap).
+double swept_clearance(const Snapshot& s, const Vec2& a, const Vec2& b) {
+  const double r = s.robot.radius;
+  const Segment path{a, b};
+  double c = kInfinity;
+  for (const ObstacleView& o : s.obstacles)
+    c = std::min(c, distance_to_segment(path, o.position) - r - o.radius);
+  for (const Segment& w : s.spec().walls)
+    c = std::min(c, segment_segment_distance(a, b, w.a, w.b) - r);
+  return c;
+}
+
+/// The reference's collision test of one predicted point: within r_R + r_i of
+/// an obstacle centre, or the robot disc touching a wall or leaving the map.
+bool reference_point_collides(const Snapshot& s, const Vec2& p) {
+  const double r = s.robot.radius;
+  for (const ObstacleView& o : s.obstacles)
+    if ((p - o.position).squaredNorm() <= (r + o.radius) * (r + o.radius)) return true;
+  if (!s.spec().map.contains_disc(p, r)) return true;
+  for (const Segment& w : s.spec().walls)
+    if (distance_to_segment(w, p) <= r) return true;
+  return false;
+}
+
+/// One evaluated (speed, yaw rate) pair.
+struct Candidate {
+  double speed = 0.0;                ///< m/s
+  double yaw_rate = 0.0;             ///< rad/s
+  double cost = kInfinity;
+  double clearance = kInfinity;      ///< m, minimum over the swept rollout (classic)
+  double first_clearance = kInfinity;  ///< m, at the end of the first step (classic fallback)
+  bool feasible = true;
+};
+
+class DwaPlanner final : public Planner {
+ public:
+  explicit DwaPlanner(const DwaSettings& settings) : settings_(settings) {}
+  const std::string& name() const override { return name_; }
+  void reset() override { yaw_rate_ = 0.0; }
+
+  PlanResult plan(const Snapshot& s, Rng&) override {
+    const bool classic = settings_.cost == DwaCost::classic;
+    const double dt = s.spec().dt;
+    const Window win =
+        classic ? dynamic_window(s.robot, yaw_rate_, dt, settings_.max_accel, settings_.max_yaw_accel)
+                : dynamic_window(s.robot, yaw_rate_, dt, kReferenceMaxAccel, kReferenceMaxYawAccel);
+    const std::vector<double> speeds =
+        classic ? inclusive_grid(win.v_lo, win.v_hi, settings_.speed_resolution)
+                : numpy_arange(win.v_lo, win.v_hi, kReferenceSpeedResolution);
+    const std::vector<double> yaw_rates =
+        classic ? inclusive_grid(win.w_lo, win.w_hi, settings_.yaw_rate_resolution)
+                : numpy_arange(win.w_lo, win.w_hi, s.robot.max_turn_rate / kReferenceYawDivisions);
+
+    // The reference keeps the last minimum of equal costs ("min_cost >=
+    // final_cost"); both modes do, so ties break the same way.
+    Candidate best;  // speed 0, yaw rate 0 when there is no candidate at all
+    Candidate fallback;
+    fallback.first_clearance = -kInfinity;
+    int feasible = 0;
+    for (const double v : speeds) {
+      for (const double w : yaw_rates) {
+        const Candidate c = classic ? evaluate_classic(s, v, w) : evaluate_reference(s, v, w);
+        if (c.feasible) {
+          ++feasible;
+          if (c.cost <= best.cost) best = c;
+        } else if (c.first_clearance >= fallback.first_clearance) {
+          fallback = c;
+        }
+      }
+    }
+    // Every rollout collides (the robot is boxed in or already touching):
+    // take the pair whose first step leaves the most room.
+    const bool boxed_in = feasible == 0 && !speeds.empty() && !yaw_rates.empty();
+    if (boxed_in) best = fallback;
+
+    // Stuck rule (PythonRobotics): standing still and choosing to stay still
+    // means the goal direction is blocked; turn as fast as the window allows.
+    bool stuck = false;
+    if (classic && std::abs(best.speed) < settings_.stuck_speed &&
+        std::abs(s.robot.speed) < settings_.stuck_speed) {
+      best.yaw_rate = win.w_lo;
+      stuck = true;
+    }
+
+    yaw_rate_ = best.yaw_rate;
+    PlanResult r;
+    r.action.speed = best.speed;
+    r.action.heading = wrap_angle(s.robot.heading + best.yaw_rate * dt);
+    auto& sc = r.stats.scalars;
+    sc["candidates"] = static_cast<double>(speeds.size() * yaw_rates.size());
+    sc["feasible"] = feasible;
+    sc["cost"] = std::isfinite(best.cost) ? best.cost : 0.0;
+    sc["yaw_rate"] = best.yaw_rate;
+    sc["stuck"] = stuck ? 1.0 : 0.0;
+    sc["boxed_in"] = boxed_in ? 1.0 : 0.0;
+    if (classic) sc["clearance"] = std::isfinite(best.clearance) ? best.clearance : -1.0;
+    return r;
+  }
+
+ private:
+  /// Rolls (v, w) out over the prediction horizon with the robot's step model:
+  /// each step the heading turns by w t_s, then the robot drives v t_s straight.
+  Candidate evaluate_classic(const Snapshot& s, double v, double w) const {
+    const double dt = s.spec().dt;
+    const int steps = std::max(1, static_cast<int>(std::lround(settings_.prediction_time / dt)));
+    const Vec2& goal = s.spec().goal;
+    Candidate c;
+    c.speed = v;
+    c.yaw_rate = w;
+    Vec2 p = s.robot.position;
+    double h = s.robot.heading;
+    bool reached = false;
+    for (int k = 0; k < steps && !reached; ++k) {
+      h += w * dt;
+      const Vec2 q = p + v * dt * unit(h);
+      c.clearance = std::min(c.clearance, swept_clearance(s, p, q));
+      if (k == 0) c.first_clearance = c.clearance;
+      p = q;
+      // A rollout that enters the goal region ends there: what it would do
+      // after arriving must not count against it.
+      reached = goal_reached(s.spec().reward, p, goal);
+    }
+    c.feasible = c.clearance > settings_.safety_margin;
+    const Vec2 to_goal = goal - p;
+    const double heading_error =
+        reached ? 0.0 : std::abs(angle_diff(std::atan2(to_goal.y(), to_goal.x()), h));
+    c.cost = settings_.heading_gain * heading_error +
+             settings_.speed_gain * (s.robot.max_speed - v) +
+             settings_.obstacle_gain / std::max(c.clearance, 1e-9);
+    return c;
+  }
+
+  /// The reference's rollout: 101 steps; cost = distance of the last point to
+  /// the goal (-100 when it is on the goal) + 100 when any point, the start
+  /// included, collides. Never infeasible: collisions only cost.
+  static Candidate evaluate_reference(const Snapshot& s, double v, double w) {
+    const double dt = s.spec().dt;
+    Candidate c;
+    c.speed = v;
+    c.yaw_rate = w;
+    Vec2 p = s.robot.position;
+    double h = s.robot.heading;
+    bool collides = reference_point_collides(s, p);
+    for (int k = 0; k < kReferenceRolloutSteps; ++k) {
+      h += w * dt;
+      p += v * dt * unit(h);
+      collides = collides || reference_point_collides(s, p);
+    }
+    const double distance = (s.spec().goal - p).norm();
+    c.cost = distance < s.spec().reward.goal_tolerance ? kReferenceGoalCost : distance;
+    if (collides) c.cost += kReferencePenalty;
+    return c;
+  }
+
+  std::string name_ = "dwa";
+  DwaSettings settings_;
+  double yaw_rate_ = 0.0;  ///< rad/s, the pair chosen last step: the window's centre
+};
+
+}  // namespace
+
+std::vector<ParamSpec> dwa_param_specs() {
+  const DwaSettings d;
+  return {
+      ParamSpec::choice("cost", "classic", {"classic", "reference"},
+                        "classic: heading + speed + 1/clearance; reference: the authors' code (§6)"),
+      ParamSpec::real("max_accel", d.max_accel, 0.0, 100.0,
+                      "m/s^2, speed change per second (classic); 0.4 = no speed inertia"),
+      ParamSpec::real("max_yaw_accel", d.max_yaw_accel, 0.0, 100.0,
+                      "rad/s^2, yaw-rate change per second (classic); 3.8 = no turn inertia"),
+      ParamSpec::real("speed_resolution", d.speed_resolution, 1e-3, 1.0,
+                      "m/s between sampled speeds (classic)"),
+      ParamSpec::real("yaw_rate_resolution", d.yaw_rate_resolution, 1e-3, 4.0,
+                      "rad/s between sampled yaw rates (classic)"),
+      ParamSpec::real("prediction_time", d.prediction_time, 0.0, 1000.0,
+                      "s of rollout, whole steps of t_s, at least one (classic)"),
+      ParamSpec::real("heading_gain", d.heading_gain, 0.0, 1e6,
+                      "cost per rad of heading error at the rollout's end (classic)"),
+      ParamSpec::real("speed_gain", d.speed_gain, 0.0, 1e6,
+                      "cost per m/s below the maximum speed (classic)"),
+      ParamSpec::real("obstacle_gain", d.obstacle_gain, 0.0, 1e6,
+                      "cost per 1/m of minimum clearance to obstacle discs and walls (classic)"),
+      ParamSpec::real("safety_margin", d.safety_margin, 0.0, 10.0,
+                      "m; rollouts with clearance <= this are infeasible (classic)"),
+      ParamSpec::real("stuck_speed", d.stuck_speed, 0.0, 1.0,
+                      "m/s; chosen and current speed below it: turn in place (classic)"),
+  };
+}
+
+DwaSettings DwaSettings::from(const Params& p) {
+  DwaSettings s;
+  s.cost = p.text("cost") == "reference" ? DwaCost::reference : DwaCost::classic;
+  s.max_accel = p.real("max_accel");
+  s.max_yaw_accel = p.real("max_yaw_accel");
+  s.speed_resolution = p.real("speed_resolution");
+  s.yaw_rate_resolution = p.real("yaw_rate_resolution");
+  s.prediction_time = p.real("prediction_time");
+  s.heading_gain = p.real("heading_gain");
+  s.speed_gain = p.real("speed_gain");
+  s.obstacle_gain = p.real("obstacle_gain");
+  s.safety_margin = p.real("safety_margin");
+  s.stuck_speed = p.real("stuck_speed");
+  return s;
+}
+
+void append_dwa_planners(std::vector<PlannerInfo>& out) {
+  out.push_back({"dwa", "dynamic window approach: sampled (speed, yaw rate) rollouts (§6)",
+                 dwa_param_specs(), [](const Params& p) {
+                   return std::make_unique<DwaPlanner>(DwaSettings::from(p));
+                 }});
+}
+
+}  // namespace vomcts

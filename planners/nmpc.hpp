@@ -1,0 +1,141 @@
+#pragma once
+// Nonlinear model predictive control, the paper's NMPC baseline (§6), in two
+// formulations over the same model: the robot as a single integrator
+// p_{k+1} = p_k + u_k t_s over a horizon of N steps, obstacles held static at
+// their observed positions (the planner cannot know their motion).
+//
+// - `nmpc`: a smooth cost (discounted goal distance + logistic collision and
+//   wall penalties, as atb033's NMPC) with analytic gradients, solved by
+//   NLopt's SLSQP under |u_k| <= v_max, warm-started from the previous
+//   solution shifted by one step.
+// - `nmpc_reference`: the authors' cost (goal bonus, +100 per predicted point
+//   inside an obstacle, per-axis bounds from the goal direction), solved with
+//   an NLopt global algorithm under an evaluation budget, like their dual
+//   annealing.
+// docs/baselines.md lists every difference from the references.
+#include <vector>
+
+#include "core/params.hpp"
+#include "core/snapshot.hpp"
+#include "planners/registry.hpp"
+
+namespace vomcts {
+
+/// Settings of the smooth objective and of the SLSQP solve (`nmpc`).
+struct NmpcSettings {
+  int horizon = 70;                 ///< N, steps of t_s
+  int controls = 20;                ///< K free controls (move blocking, see NmpcObjective); 0 = N
+  double gamma = 0.99;              ///< discount of the goal-distance term per step
+  double collision_weight = 5.0;    ///< Qc of the obstacle penalty
+  double wall_weight = 5.0;         ///< Qc of the wall penalty
+  double kappa = 4.0;               ///< 1/m, steepness of both penalties
+  double margin = 0.0;              ///< m, added to the contact distance
+  double range = 5.0;               ///< m; obstacles farther from the robot are ignored (0: none)
+  bool discount_penalties = false;  ///< also discount the penalties by gamma^k
+  int max_evaluations = 300;        ///< objective evaluations per step (the default limiter)
+  double time_budget = 0.0;         ///< s per step, 0 = off (a clock limit is not reproducible)
+  double tolerance = 1e-9;          ///< relative change of the cost that stops SLSQP
+  double cold_start_noise = 0.01;   ///< m/s of seeded noise on a cold start (breaks symmetry)
+
+  static NmpcSettings from(const Params& params);
+};
+
+/// A disc the robot must avoid, as the optimiser sees it.
+struct NmpcDisc {
+  Vec2 center = Vec2::Zero();  ///< m
+  double radius = 0.0;         ///< m, obstacle radius + robot radius + margin: contact distance
+};
+
+/// The obstacles within `range` of the robot (all when range is 0), as discs
+/// whose radius is the contact distance r_R + r_j + margin.
+std::vector<NmpcDisc> nmpc_discs(const Snapshot& s, double range, double margin);
+
+/// Positions p_1..p_N of the single integrator from p_0 under controls u
+/// (2N values: u_k = (u[2k], u[2k+1]) in m/s).
+void integrate_positions(const Vec2& p0, double dt, const double* u, int n, std::vector<Vec2>& out);
+
+/// The smooth objective of `nmpc`:
+///   J(u) = sum_k w_k |p_k - g|_eps / d_max
+///        + sum_k v_k [ sum_j Qc s(kappa (|p_k - o_j| - r_R - r_j - margin))
+///                    + sum_w Qw s(kappa (dist(p_k, w) - r_R - margin)) ],
+/// s(x) = 1 / (1 + e^x), w_k = gamma^(k-1), v_k = w_k or 1, k = 1..N, and
+/// |e|_eps = sqrt(|e|^2 + eps^2) - eps with eps = 1 cm, so the cost is smooth
+/// where the optimal trajectory parks on the goal.
+///
+/// Move blocking: the N per-step controls u_k are K free controls U_j, each
+/// held over a block of steps. The first K/2 blocks are single steps (the
+/// near future, whose first control is executed, stays fine); the other N - K/2
+/// steps share the remaining blocks evenly. The cost still sees all N
+/// positions. K = N is the plain formulation; SLSQP's work grows as K^3, which
+/// is what blocking buys (docs/baselines.md).
+class NmpcObjective {
+ public:
+  NmpcObjective(const Snapshot& s, const NmpcSettings& settings);
+  /// 2K: the optimiser's variables U (U_j = (U[2j], U[2j+1]), m/s).
+  int size() const { return 2 * controls_; }
+  int horizon() const { return horizon_; }
+  /// The block (index of U_j) that step k = 0..N-1 uses.
+  int block_of(int step) const { return block_[step]; }
+  /// J(U); when grad is not null it receives dJ/dU (size() values).
+  double operator()(const double* U, double* grad) const;
+  /// Per-step controls u (2N values) of the variables U.
+  void expand(const double* U, std::vector<double>& u) const;
+  /// The variables closest to per-step controls u (2N): each block's mean.
+  std::vector<double> contract(const std::vector<double>& u) const;
+
+ private:
+  int horizon_;
+  int controls_;
+  std::vector<int> block_;  ///< per step
+  double dt_;
+  Vec2 start_;
+  Vec2 goal_;
+  double inv_distance_scale_;
+  double gamma_;
+  bool discount_penalties_;
+  double collision_weight_;
+  double wall_weight_;
+  double kappa_;
+  double wall_contact_;  ///< m, r_R + margin
+  std::vector<NmpcDisc> discs_;
+  std::vector<Segment> walls_;
+  mutable std::vector<double> steps_;     ///< scratch, per-step controls
+  mutable std::vector<Vec2> positions_;  ///< scratch
+  mutable std::vector<Vec2> gradients_;  ///< scratch, dJ/dp_k
+};
+
+/// The authors' objective (§6), for `nmpc_reference`:
+///   J(u) = sum_{k=1..N} gamma^(k-1) |p_k - g| / d_max, plus gamma^(k-1) (-100)
+///          at the first p_k within the goal tolerance (the sum stops there),
+///        + 100 for every (k, j) with |p_k - o_j| <= r_R + r_j, k = 1..N.
+class NmpcReferenceObjective {
+ public:
+  NmpcReferenceObjective(const Snapshot& s, int horizon, double gamma, double range);
+  int size() const { return 2 * horizon_; }
+  double operator()(const double* u) const;
+  /// Per-axis bounds of the reference: towards the goal along an axis,
+  /// [v_min, v_max] / sqrt(2); away from it, [-v_max, -v_min] / sqrt(2).
+  void bounds(const Snapshot& s, std::vector<double>& lower, std::vector<double>& upper) const;
+
+ private:
+  int horizon_;
+  double dt_;
+  Vec2 start_;
+  Vec2 goal_;
+  double inv_distance_scale_;
+  double gamma_;
+  double goal_tolerance_;
+  std::vector<NmpcDisc> discs_;  ///< radius r_R + r_j
+  mutable std::vector<Vec2> positions_;
+};
+
+/// The first control u_0 (m/s, world frame) as an action: speed |u_0| along
+/// its direction when that lies in the turning window; otherwise the heading
+/// is clamped to the window and the speed is u_0's component along it (never
+/// negative), so the robot does not move fast in a direction nobody chose.
+Action control_to_action(const Snapshot& s, const Vec2& u0);
+
+/// Adds `nmpc` and `nmpc_reference`.
+void append_nmpc_planners(std::vector<PlannerInfo>& out);
+
+}  // namespace vomcts
