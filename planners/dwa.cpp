@@ -63,13 +63,14 @@ std::vector<double> numpy_arange(double lo, double hi, double step) {
 }
 
 /// Surface gap between the robot disc swept from a to b and every obstacle
-/// disc and wall (negative when they overlap).
-double swept_clearance(const Snapshot& s, const Vec2& a, const Vec2& b) {
+/// disc, each grown by `growth` (s) times its maximum speed, and every wall
+/// (negative when they overlap).
+double swept_clearance(const Snapshot& s, const Vec2& a, const Vec2& b, double growth) {
   const double r = s.robot.radius;
   const Segment path{a, b};
   double c = kInfinity;
   for (const ObstacleView& o : s.obstacles)
-    c = std::min(c, distance_to_segment(path, o.position) - r - o.radius);
+    c = std::min(c, distance_to_segment(path, o.position) - r - o.radius - growth * o.max_speed);
   for (const Segment& w : s.spec().walls)
     c = std::min(c, segment_segment_distance(a, b, w.a, w.b) - r);
   return c;
@@ -93,9 +94,16 @@ struct Candidate {
   double yaw_rate = 0.0;             ///< rad/s
   double cost = kInfinity;
   double clearance = kInfinity;      ///< m, minimum over the swept rollout (classic)
-  double first_clearance = kInfinity;  ///< m, at the end of the first step (classic fallback)
+  double first_clearance = kInfinity;  ///< m, over the first step, grown obstacles (fallback)
+  double first_contact = kInfinity;    ///< m, over the first step, obstacles as seen (fallback)
   bool feasible = true;
 };
+
+/// Order of the boxed-in fallback: a first step that touches nothing beats
+/// one that does; then the larger first-step clearance wins.
+double fallback_rank(const Candidate& c) {
+  return c.first_contact > 0.0 ? c.first_clearance : -1e6 + c.first_contact;
+}
 
 class DwaPlanner final : public Planner {
  public:
@@ -120,7 +128,7 @@ class DwaPlanner final : public Planner {
     // final_cost"); both modes do, so ties break the same way.
     Candidate best;  // speed 0, yaw rate 0 when there is no candidate at all
     Candidate fallback;
-    fallback.first_clearance = -kInfinity;
+    fallback.first_clearance = fallback.first_contact = -kInfinity;
     int feasible = 0;
     for (const double v : speeds) {
       for (const double w : yaw_rates) {
@@ -128,13 +136,14 @@ class DwaPlanner final : public Planner {
         if (c.feasible) {
           ++feasible;
           if (c.cost <= best.cost) best = c;
-        } else if (c.first_clearance >= fallback.first_clearance) {
+        } else if (fallback_rank(c) >= fallback_rank(fallback)) {
           fallback = c;
         }
       }
     }
     // Every rollout collides (the robot is boxed in or already touching):
-    // take the pair whose first step leaves the most room.
+    // take the pair whose first step leaves the most room, touching nothing
+    // as it is seen if that is possible.
     const bool boxed_in = feasible == 0 && !speeds.empty() && !yaw_rates.empty();
     if (boxed_in) best = fallback;
 
@@ -178,17 +187,28 @@ class DwaPlanner final : public Planner {
     for (int k = 0; k < steps && !reached; ++k) {
       h += w * dt;
       const Vec2 q = p + v * dt * unit(h);
-      c.clearance = std::min(c.clearance, swept_clearance(s, p, q));
-      if (k == 0) c.first_clearance = c.clearance;
+      // Obstacles are held where they are seen, grown by how far they could
+      // have walked by the end of this step, up to inflation_time.
+      const double growth = std::min((k + 1) * dt, settings_.inflation_time);
+      c.clearance = std::min(c.clearance, swept_clearance(s, p, q, growth));
+      if (k == 0) {
+        c.first_clearance = c.clearance;
+        c.first_contact = swept_clearance(s, p, q, 0.0);
+      }
       p = q;
       // A rollout that enters the goal region ends there: what it would do
       // after arriving must not count against it.
       reached = goal_reached(s.spec().reward, p, goal);
     }
     c.feasible = c.clearance > settings_.safety_margin;
+    // Heading error on the unwrapped heading: the goal direction is taken in
+    // the turn nearest the start heading, so a rollout that loops round
+    // (|w| t_s up to 1.9 rad a step makes 3-step loops) is charged for the
+    // loop instead of being rewarded for ending up facing the goal again.
     const Vec2 to_goal = goal - p;
-    const double heading_error =
-        reached ? 0.0 : std::abs(angle_diff(std::atan2(to_goal.y(), to_goal.x()), h));
+    const double goal_direction =
+        s.robot.heading + angle_diff(std::atan2(to_goal.y(), to_goal.x()), s.robot.heading);
+    const double heading_error = reached ? 0.0 : std::abs(goal_direction - h);
     c.cost = settings_.heading_gain * heading_error +
              settings_.speed_gain * (s.robot.max_speed - v) +
              settings_.obstacle_gain / std::max(c.clearance, 1e-9);
@@ -247,6 +267,8 @@ std::vector<ParamSpec> dwa_param_specs() {
                       "cost per 1/m of minimum clearance to obstacle discs and walls (classic)"),
       ParamSpec::real("safety_margin", d.safety_margin, 0.0, 10.0,
                       "m; rollouts with clearance <= this are infeasible (classic)"),
+      ParamSpec::real("inflation_time", d.inflation_time, 0.0, 1000.0,
+                      "s; obstacle discs grow by max speed x min(t, this) along the rollout (classic)"),
       ParamSpec::real("stuck_speed", d.stuck_speed, 0.0, 1.0,
                       "m/s; chosen and current speed below it: turn in place (classic)"),
   };
@@ -264,6 +286,7 @@ DwaSettings DwaSettings::from(const Params& p) {
   s.speed_gain = p.real("speed_gain");
   s.obstacle_gain = p.real("obstacle_gain");
   s.safety_margin = p.real("safety_margin");
+  s.inflation_time = p.real("inflation_time");
   s.stuck_speed = p.real("stuck_speed");
   return s;
 }

@@ -28,8 +28,9 @@ struct DwaSettings {
   double prediction_time = 3.0;      ///< s of rollout (rounded to whole steps of t_s)
   double heading_gain = 0.15;        ///< per rad of heading error at the rollout's end
   double speed_gain = 1.0;           ///< per m/s below the robot's maximum speed
-  double obstacle_gain = 1.0;        ///< per 1/m of minimum clearance
+  double obstacle_gain = 0.1;        ///< per 1/m of minimum clearance
   double safety_margin = 0.0;        ///< m; a rollout is infeasible when its clearance is <= this
+  double inflation_time = 3.0;       ///< s; obstacles grow by v_max,j min(t, this) along a rollout
   double stuck_speed = 0.001;        ///< m/s; below it (chosen and current) the stuck rule turns
 
   static DwaSettings from(const Params& params);

@@ -16,6 +16,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// m; the goal-distance term is sqrt(|e|^2 + eps^2) - eps (see NmpcObjective).
 constexpr double kGoalSmoothing = 0.01;
+/// How much more a wall's violation counts than an obstacle's (see violation()).
+constexpr double kWallViolationWeight = 1000.0;
 /// The reference's constants (§6).
 constexpr double kReferenceGoalBonus = -100.0;
 constexpr double kReferenceCollisionCost = 100.0;
@@ -40,13 +42,6 @@ void limit_speeds(std::vector<double>& u, double v_max) {
   }
 }
 
-bool within_speed_limit(const double* u, int n, double v_max) {
-  const double limit = v_max * v_max * (1.0 + 1e-7);
-  for (int k = 0; k + 1 < n; k += 2)
-    if (u[k] * u[k] + u[k + 1] * u[k + 1] > limit) return false;
-  return true;
-}
-
 bool converged(nlopt::result r) {
   return r == nlopt::SUCCESS || r == nlopt::STOPVAL_REACHED || r == nlopt::FTOL_REACHED ||
          r == nlopt::XTOL_REACHED;
@@ -56,18 +51,35 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// The best point the solver evaluated that satisfies |u_k| <= v_max (SLSQP
-/// may stop on an error or at a slightly infeasible iterate).
+/// Largest |u_k|^2 - v_max^2 over the controls, 0 when all are within the limit.
+double speed_violation(const double* u, int n, double v_max) {
+  double worst = 0.0;
+  for (int k = 0; k + 1 < n; k += 2) worst = std::max(worst, u[k] * u[k] + u[k + 1] * u[k + 1] - v_max * v_max);
+  return worst;
+}
+
+/// Constraint violations up to this count as satisfied (m^2 or (m/s)^2).
+constexpr double kFeasible = 1e-8;
+
+/// (cost f, violation v) ordering: feasible points by cost, then the least violating.
+bool better(double f, double v, double best_f, double best_v) {
+  if (v <= kFeasible) return best_v > kFeasible || f < best_f;
+  return best_v > kFeasible && v < best_v;
+}
+
+/// The best point the solver evaluated: the cheapest feasible one, or the
+/// least infeasible (SLSQP may stop on an error or at an infeasible iterate).
 struct BestPoint {
   std::vector<double> x;
   double f = kInfinity;
+  double violation = kInfinity;
   int evaluations = 0;
-  void offer(const double* u, int n, double value, double v_max) {
+  void offer(const double* u, int n, double value, double v) {
     ++evaluations;
-    if (value < f && within_speed_limit(u, n, v_max)) {
-      f = value;
-      x.assign(u, u + n);
-    }
+    if (!better(value, v, f, violation)) return;
+    f = value;
+    violation = v;
+    x.assign(u, u + n);
   }
 };
 
@@ -103,7 +115,7 @@ PlanResult solve_and_act(const Snapshot& s, nlopt::opt& opt, std::vector<double>
   } catch (const std::exception&) {
     done = false;  // roundoff or a solver failure: the best point seen still serves
   }
-  if (best.x.empty()) {
+  if (best.x.empty()) {  // not a single evaluation (a zero budget or an immediate failure)
     limit_speeds(x, v_max);
     best.x = x;
     best.f = cost(x.data());
@@ -114,6 +126,7 @@ PlanResult solve_and_act(const Snapshot& s, nlopt::opt& opt, std::vector<double>
   sc["iterations"] = best.evaluations;
   sc["final_cost"] = best.f;
   sc["converged"] = done ? 1.0 : 0.0;
+  sc["violation"] = std::isfinite(best.violation) ? best.violation : 0.0;
   sc["solve_time"] = seconds_since(t0);
   return r;
 }
@@ -129,8 +142,15 @@ struct SlsqpContext {
 double slsqp_objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
   const double f = (*c->objective)(x, grad);
-  c->best.offer(x, static_cast<int>(n), f, c->v_max);
+  const int size = static_cast<int>(n);
+  c->best.offer(x, size, f,
+                std::max(speed_violation(x, size, c->v_max), c->objective->violation(x)));
   return f;
+}
+
+void clearance_constraints(unsigned, double* result, unsigned, const double* x, double* grad,
+                           void* data) {
+  static_cast<SlsqpContext*>(data)->objective->constraints(x, result, grad);
 }
 
 /// c_k(u) = |u_k|^2 - v_max^2 <= 0, k = 0..N-1; grad is row-major m x n.
@@ -149,6 +169,33 @@ void speed_constraints(unsigned m, double* result, unsigned n, const double* x, 
   }
 }
 
+/// The executed step is not u_0 when u_0 points outside the turning window
+/// (control_to_action clamps the heading): that step was never checked. Slow
+/// it down until it violates the first step's constraints no more than the
+/// planned one did (or as little as possible). Returns whether it slowed.
+bool shield(const Snapshot& s, const NmpcObjective& objective, const Vec2& u0, Action& a) {
+  const double dt = s.spec().dt;
+  const auto after = [&](double speed) -> Vec2 { return s.robot.position + speed * dt * unit(a.heading); };
+  // What the plan accepted for its own first step.
+  const double allowed = std::max(kFeasible, objective.first_step_violation(s.robot.position + dt * u0));
+  if (objective.first_step_violation(after(a.speed)) <= allowed) return false;
+  const double full = a.speed;
+  double best_speed = 0.0, best_v = kInfinity;
+  for (const double f : {0.75, 0.5, 0.25, 0.0}) {
+    const double v = objective.first_step_violation(after(full * f));
+    if (v <= allowed) {
+      best_speed = full * f;
+      break;
+    }
+    if (v < best_v) {
+      best_v = v;
+      best_speed = full * f;
+    }
+  }
+  a.speed = best_speed;
+  return true;
+}
+
 class NmpcPlanner final : public Planner {
  public:
   explicit NmpcPlanner(const NmpcSettings& settings) : settings_(settings) {}
@@ -161,41 +208,56 @@ class NmpcPlanner final : public Planner {
     const int n = objective.size();
     const double v_max = s.robot.max_speed;
 
-    // Start from the previous solution shifted by one step (its last control
-    // repeated), unless the straight line is already cheaper: a stale plan
-    // must not trap the solver after the world has changed.
-    std::vector<double> x = objective.contract(
-        straight_line_controls(s, settings_.horizon, settings_.cold_start_noise, rng));
-    bool warm = false;
+    // Start from the cheapest of: the previous solution shifted by one step
+    // (its last control repeated), the straight line to the goal, and
+    // standing still. Feasibility first: standing still is often the only
+    // start that clears the hard constraints, and SLSQP keeps close to a
+    // feasible start; a stale plan must not trap the solver either.
+    std::vector<std::vector<double>> starts;
+    starts.push_back(objective.contract(
+        straight_line_controls(s, settings_.horizon, settings_.cold_start_noise, rng)));
     if (static_cast<int>(previous_.size()) == n) {
       std::vector<double> steps;
       objective.expand(previous_.data(), steps);
       steps.erase(steps.begin(), steps.begin() + 2);
       steps.push_back(steps[steps.size() - 2]);
       steps.push_back(steps[steps.size() - 2]);
-      std::vector<double> shifted = objective.contract(steps);
-      limit_speeds(shifted, v_max);
-      if (objective(shifted.data(), nullptr) <= objective(x.data(), nullptr)) {
-        x = std::move(shifted);
-        warm = true;
-      }
+      starts.push_back(objective.contract(steps));
+      limit_speeds(starts.back(), v_max);
     }
-
+    starts.emplace_back(n, 0.0);
     SlsqpContext ctx;
     ctx.objective = &objective;
     ctx.v_max = v_max;
+    // Every start is a candidate answer too: SLSQP may only make it worse.
+    std::size_t chosen = 0;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const double before = ctx.best.f;
+      const double before_v = ctx.best.violation;
+      slsqp_objective(static_cast<unsigned>(n), starts[i].data(), nullptr, &ctx);
+      if (better(ctx.best.f, ctx.best.violation, before, before_v)) chosen = i;
+    }
+    const int start_kind = chosen == 0 ? 0 : (chosen + 1 == starts.size() ? 2 : 1);
+    std::vector<double> x = starts[chosen];
+
     nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
     opt.set_lower_bounds(std::vector<double>(n, -v_max));
     opt.set_upper_bounds(std::vector<double>(n, v_max));
     opt.set_min_objective(slsqp_objective, &ctx);
     opt.add_inequality_mconstraint(speed_constraints, &ctx, std::vector<double>(n / 2, 1e-10));
+    if (objective.constraint_count() > 0)
+      opt.add_inequality_mconstraint(clearance_constraints, &ctx,
+                                     std::vector<double>(objective.constraint_count(), 1e-10));
     opt.set_maxeval(settings_.max_evaluations);
     if (settings_.time_budget > 0.0) opt.set_maxtime(settings_.time_budget);
     opt.set_ftol_rel(settings_.tolerance);
     PlanResult r = solve_and_act(s, opt, std::move(x), ctx.best,
                                  [&](const double* u) { return objective(u, nullptr); }, v_max, t0);
     previous_ = ctx.best.x;
-    r.stats.scalars["warm_start"] = warm ? 1.0 : 0.0;
+    r.stats.scalars["shielded"] =
+        shield(s, objective, Vec2(previous_[0], previous_[1]), r.action) ? 1.0 : 0.0;
+    r.stats.scalars["warm_start"] = start_kind == 1 ? 1.0 : 0.0;
+    r.stats.scalars["start"] = start_kind;  // 0 straight line, 1 warm, 2 standing still
     return r;
   }
 
@@ -229,14 +291,13 @@ nlopt::algorithm to_nlopt(GlobalAlgorithm a) {
 
 struct GlobalContext {
   const NmpcReferenceObjective* objective = nullptr;
-  double v_max = kInfinity;  // the per-axis bounds already keep |u_k| <= v_max
   BestPoint best;
 };
 
 double global_objective(unsigned n, const double* x, double*, void* data) {
   auto* c = static_cast<GlobalContext*>(data);
   const double f = (*c->objective)(x);
-  c->best.offer(x, static_cast<int>(n), f, c->v_max);
+  c->best.offer(x, static_cast<int>(n), f, 0.0);  // the per-axis bounds are all its constraints
   return f;
 }
 
@@ -305,6 +366,10 @@ std::vector<ParamSpec> nmpc_param_specs() {
                       "Qc of the wall penalty, same form with the distance to the segment"),
       ParamSpec::real("kappa", d.kappa, 0.0, 1e3, "1/m, steepness of the penalties (atb033: 4)"),
       ParamSpec::real("margin", d.margin, 0.0, 10.0, "m added to every contact distance"),
+      ParamSpec::real("inflation_time", d.inflation_time, 0.0, 1e3,
+                      "s; at step k an obstacle's contact distance grows by v_max,j min(k t_s, this)"),
+      ParamSpec::integer("constraint_steps", d.constraint_steps, 0, 1000,
+                         "first steps whose clearance to obstacles and walls is a hard constraint"),
       ParamSpec::boolean("discount_penalties", d.discount_penalties,
                          "discount the penalties by gamma^k too"),
       ParamSpec::integer("max_evaluations", d.max_evaluations, 1, 1000000,
@@ -351,7 +416,7 @@ std::vector<NmpcDisc> nmpc_discs(const Snapshot& s, double range, double margin)
   std::vector<NmpcDisc> discs;
   for (const ObstacleView& o : s.obstacles) {
     if (range > 0.0 && (o.position - s.robot.position).norm() >= range) continue;
-    discs.push_back({o.position, s.robot.radius + o.radius + margin});
+    discs.push_back({o.position, s.robot.radius + o.radius + margin, o.max_speed});
   }
   return discs;
 }
@@ -389,6 +454,7 @@ NmpcObjective::NmpcObjective(const Snapshot& s, const NmpcSettings& settings)
       wall_weight_(settings.wall_weight),
       kappa_(settings.kappa),
       wall_contact_(s.robot.radius + settings.margin),
+      inflation_time_(settings.inflation_time),
       discs_(nmpc_discs(s, settings.range, settings.margin)),
       walls_(s.spec().walls) {
   block_.resize(static_cast<std::size_t>(horizon_));
@@ -397,6 +463,70 @@ NmpcObjective::NmpcObjective(const Snapshot& s, const NmpcSettings& settings)
   const int rest = horizon_ - fine;
   for (int k = 0; k < horizon_; ++k)
     block_[k] = k < fine ? k : fine + static_cast<int>((static_cast<long>(k - fine) * coarse) / rest);
+
+  // Only what the robot can reach by step k can be violated there.
+  const int hard = std::min(settings.constraint_steps, horizon_);
+  for (int k = 0; k < hard; ++k) {
+    const double reach = s.robot.max_speed * (k + 1) * dt_;
+    const double walked = std::min((k + 1) * dt_, inflation_time_);
+    for (std::size_t j = 0; j < discs_.size(); ++j) {
+      const double contact = discs_[j].radius + discs_[j].max_speed * walked;
+      if ((discs_[j].center - start_).norm() - reach < contact)
+        constraints_.push_back({k, static_cast<int>(j), false, contact});
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      if (distance_to_segment(walls_[w], start_) - reach < wall_contact_)
+        constraints_.push_back({k, static_cast<int>(w), true, wall_contact_});
+  }
+}
+
+Vec2 NmpcObjective::nearest(const Clearance& c, const Vec2& p) const {
+  return c.wall ? closest_point(walls_[c.index], p) : discs_[c.index].center;
+}
+
+double NmpcObjective::first_step_violation(const Vec2& p1) const {
+  double worst = 0.0;
+  for (const Clearance& c : constraints_) {
+    if (c.step != 0) continue;
+    const double v = c.contact * c.contact - (p1 - nearest(c, p1)).squaredNorm();
+    worst = std::max(worst, c.wall ? kWallViolationWeight * v : v);
+  }
+  return worst;
+}
+
+void NmpcObjective::constraints(const double* U, double* result, double* grad) const {
+  expand(U, steps_);
+  integrate_positions(start_, dt_, steps_.data(), horizon_, positions_);
+  const std::size_t n = static_cast<std::size_t>(size());
+  if (grad) std::fill(grad, grad + constraints_.size() * n, 0.0);
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    const Clearance& c = constraints_[i];
+    const Vec2& p = positions_[c.step];
+    const Vec2 off = p - nearest(c, p);
+    result[i] = c.contact * c.contact - off.squaredNorm();
+    if (!grad) continue;
+    // d|p - q|^2/dp = 2 (p - q), also for a segment's moving closest point;
+    // p_{k+1} moves by t_s per unit of every u_0..u_k.
+    const Vec2 g = -2.0 * dt_ * off;
+    double* row = grad + i * n;
+    for (int step = 0; step <= c.step; ++step) {
+      row[2 * block_[step]] += g.x();
+      row[2 * block_[step] + 1] += g.y();
+    }
+  }
+}
+
+double NmpcObjective::violation(const double* U) const {
+  if (constraints_.empty()) return 0.0;
+  std::vector<double> c(constraints_.size());
+  constraints(U, c.data(), nullptr);
+  // A wall is where it is; an obstacle's grown disc is where it might be. When
+  // nothing clears everything, the least violating plan must not buy room
+  // from a possible obstacle by driving into a wall.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    worst = std::max(worst, constraints_[i].wall ? kWallViolationWeight * c[i] : c[i]);
+  return worst;
 }
 
 void NmpcObjective::expand(const double* U, std::vector<double>& u) const {
@@ -444,12 +574,13 @@ double NmpcObjective::operator()(const double* U, double* grad) const {
     if (g) *g += discount * inv_distance_scale_ / smooth * e;
 
     const double pw = discount_penalties_ ? discount : 1.0;
+    const double walked = std::min((k + 1) * dt_, inflation_time_);  // s, for p_{k+1}
     for (const NmpcDisc& disc : discs_) {
       const Vec2 off = p - disc.center;
       const double d = off.norm();
       // At d = 0 the direction is undefined; the gradient there is taken as 0.
       const Vec2 away = d > 1e-12 ? Vec2(off / d) : Vec2(Vec2::Zero());
-      cost += penalty(pw * collision_weight_, d, disc.radius, away, g);
+      cost += penalty(pw * collision_weight_, d, disc.radius + disc.max_speed * walked, away, g);
     }
     for (const Segment& w : walls_) {
       const Vec2 off = p - closest_point(w, p);
@@ -543,6 +674,8 @@ NmpcSettings NmpcSettings::from(const Params& p) {
   s.wall_weight = p.real("wall_weight");
   s.kappa = p.real("kappa");
   s.margin = p.real("margin");
+  s.inflation_time = p.real("inflation_time");
+  s.constraint_steps = static_cast<int>(p.integer("constraint_steps"));
   s.range = p.real("range");
   s.discount_penalties = p.boolean("discount_penalties");
   s.max_evaluations = static_cast<int>(p.integer("max_evaluations"));

@@ -26,10 +26,12 @@ struct NmpcSettings {
   int horizon = 70;                 ///< N, steps of t_s
   int controls = 20;                ///< K free controls (move blocking, see NmpcObjective); 0 = N
   double gamma = 0.99;              ///< discount of the goal-distance term per step
-  double collision_weight = 5.0;    ///< Qc of the obstacle penalty
-  double wall_weight = 5.0;         ///< Qc of the wall penalty
+  double collision_weight = 0.35;   ///< Qc of the obstacle penalty (atb033's 5, over d_max)
+  double wall_weight = 0.35;        ///< Qc of the wall penalty
   double kappa = 4.0;               ///< 1/m, steepness of both penalties
-  double margin = 0.0;              ///< m, added to the contact distance
+  double margin = 0.05;             ///< m, added to the contact distance (covers a step's chord)
+  double inflation_time = 2.0;      ///< s; at step k obstacles grow by v_max,j min(k t_s, this)
+  int constraint_steps = 5;         ///< first steps whose clearance is a hard constraint (0: none)
   double range = 5.0;               ///< m; obstacles farther from the robot are ignored (0: none)
   bool discount_penalties = false;  ///< also discount the penalties by gamma^k
   int max_evaluations = 300;        ///< objective evaluations per step (the default limiter)
@@ -44,6 +46,7 @@ struct NmpcSettings {
 struct NmpcDisc {
   Vec2 center = Vec2::Zero();  ///< m
   double radius = 0.0;         ///< m, obstacle radius + robot radius + margin: contact distance
+  double max_speed = 0.0;      ///< m/s, how fast the contact distance may grow (inflation)
 };
 
 /// The obstacles within `range` of the robot (all when range is 0), as discs
@@ -56,9 +59,11 @@ void integrate_positions(const Vec2& p0, double dt, const double* u, int n, std:
 
 /// The smooth objective of `nmpc`:
 ///   J(u) = sum_k w_k |p_k - g|_eps / d_max
-///        + sum_k v_k [ sum_j Qc s(kappa (|p_k - o_j| - r_R - r_j - margin))
+///        + sum_k v_k [ sum_j Qc s(kappa (|p_k - o_j| - r_R - r_j - margin - g_jk))
 ///                    + sum_w Qw s(kappa (dist(p_k, w) - r_R - margin)) ],
-/// s(x) = 1 / (1 + e^x), w_k = gamma^(k-1), v_k = w_k or 1, k = 1..N, and
+/// s(x) = 1 / (1 + e^x), w_k = gamma^(k-1), v_k = w_k or 1, k = 1..N,
+/// g_jk = v_max,j min(k t_s, inflation_time) (how far obstacle j may have
+/// walked by then, up to the inflation time; 0 by default), and
 /// |e|_eps = sqrt(|e|^2 + eps^2) - eps with eps = 1 cm, so the cost is smooth
 /// where the optimal trajectory parks on the goal.
 ///
@@ -68,6 +73,13 @@ void integrate_positions(const Vec2& p0, double dt, const double* u, int n, std:
 /// steps share the remaining blocks evenly. The cost still sees all N
 /// positions. K = N is the plain formulation; SLSQP's work grows as K^3, which
 /// is what blocking buys (docs/baselines.md).
+///
+/// Hard constraints: for the first `constraint_steps` positions, clearance to
+/// every obstacle and wall the robot can reach by then is also a constraint,
+///   c(U) = contact^2 - |p_k - q|^2 <= 0,
+/// with q the obstacle centre (contact r_R + r_j + margin + g_jk) or the
+/// wall's closest point (contact r_R + margin). The penalty alone lets the
+/// optimiser trade a collision for a shorter path.
 class NmpcObjective {
  public:
   NmpcObjective(const Snapshot& s, const NmpcSettings& settings);
@@ -82,8 +94,29 @@ class NmpcObjective {
   void expand(const double* U, std::vector<double>& u) const;
   /// The variables closest to per-step controls u (2N): each block's mean.
   std::vector<double> contract(const std::vector<double>& u) const;
+  /// Number of hard clearance constraints.
+  int constraint_count() const { return static_cast<int>(constraints_.size()); }
+  /// c_i(U), constraint_count() values; grad (row-major, count x size()) when not null.
+  void constraints(const double* U, double* result, double* grad) const;
+  /// max(0, max_i c_i(U)), m^2: how far U is from clearing everything
+  /// (wall constraints weighted up, see nmpc.cpp).
+  double violation(const double* U) const;
+  /// The same measure for the first step's constraints alone, with the robot
+  /// at p1 after the step (to check the action actually executed).
+  double first_step_violation(const Vec2& p1) const;
 
  private:
+  /// One hard clearance constraint: position p_step (0-based index) stays
+  /// `contact` away from obstacle `index`, or from wall `index` when `wall`.
+  struct Clearance {
+    int step = 0;
+    int index = 0;
+    bool wall = false;
+    double contact = 0.0;  ///< m
+  };
+  /// The point of obstacle or wall c nearest to p.
+  Vec2 nearest(const Clearance& c, const Vec2& p) const;
+
   int horizon_;
   int controls_;
   std::vector<int> block_;  ///< per step
@@ -97,8 +130,10 @@ class NmpcObjective {
   double wall_weight_;
   double kappa_;
   double wall_contact_;  ///< m, r_R + margin
+  double inflation_time_;
   std::vector<NmpcDisc> discs_;
   std::vector<Segment> walls_;
+  std::vector<Clearance> constraints_;
   mutable std::vector<double> steps_;     ///< scratch, per-step controls
   mutable std::vector<Vec2> positions_;  ///< scratch
   mutable std::vector<Vec2> gradients_;  ///< scratch, dJ/dp_k

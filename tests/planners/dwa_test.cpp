@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "planners/dwa.hpp"
+#include "episode_util.hpp"
 #include "snapshot_util.hpp"
 
 namespace vomcts {
@@ -54,20 +55,29 @@ TEST_P(DwaBothCosts, SameSnapshotAndSeedGiveSameAction) {
 INSTANTIATE_TEST_SUITE_P(Costs, DwaBothCosts, ::testing::Values("classic", "reference"));
 
 TEST(Dwa, ClassicNeverChoosesACollidingStep) {
+  // The executed step never touches an obstacle as seen or a wall, whether
+  // obstacles are grown along the rollout (the default) or held as seen:
+  // standing still is always clear, so the fallback has a clear step too.
   const auto problem = test::paper_problem();
-  Rng rng(21);
-  auto dwa = make("dwa");
-  int checked = 0;
-  for (int i = 0; i < 300; ++i) {
-    const Snapshot s = test::random_snapshot(*problem, rng, 40);
-    if (clearance_at(s, s.robot.position) <= 0.0) continue;  // starts in contact: no promise
-    Rng plan_rng(i);
-    const PlanResult r = dwa->plan(s, plan_rng);
-    ++checked;
-    EXPECT_GT(clearance_at(s, next_position(s, r.action)), 0.0) << "snapshot " << i;
-    EXPECT_GT(r.stats.scalars.at("feasible"), 0.0);
+  for (const char* inflation : {"inflation_time=3", "inflation_time=0"}) {
+    Rng rng(21);
+    auto dwa = make("dwa", {inflation});
+    int checked = 0, boxed_in = 0;
+    for (int i = 0; i < 300; ++i) {
+      const Snapshot s = test::random_snapshot(*problem, rng, 40);
+      if (clearance_at(s, s.robot.position) <= 0.0) continue;  // starts in contact: no promise
+      Rng plan_rng(i);
+      const PlanResult r = dwa->plan(s, plan_rng);
+      ++checked;
+      EXPECT_GT(clearance_at(s, next_position(s, r.action)), 0.0) << inflation << " snapshot " << i;
+      boxed_in += r.stats.scalars.at("boxed_in") != 0.0;
+    }
+    EXPECT_GT(checked, 100);
+    // Held as seen, standing still is a feasible rollout: never boxed in.
+    if (std::string(inflation) == "inflation_time=0") {
+      EXPECT_EQ(boxed_in, 0);
+    }
   }
-  EXPECT_GT(checked, 100);
 }
 
 TEST(Dwa, ClassicHeadsForTheGoalInTheOpen) {
@@ -141,6 +151,37 @@ TEST(Dwa, ParametersAreChecked) {
   EXPECT_THROW(p.set("cost", "fancy"), Error);
   EXPECT_THROW(p.set("speed_resolution", "0"), Error);
   EXPECT_THROW(p.set("nonsense", "1"), Error);
+}
+
+}  // namespace
+}  // namespace vomcts
+
+// ------------------------------------------------------------ whole episodes
+
+namespace vomcts {
+namespace {
+
+TEST(DwaEpisode, ReachesTheGoalOnAnEmptyMap) {
+  for (const char* cost : {"cost=classic", "cost=reference"}) {
+    const EpisodeRecord r = test::run_planner(test::kEmptyMap, "dwa", 1, {cost});
+    EXPECT_EQ(r.summary.outcome, Outcome::success) << cost << ": " << to_string(r.summary.outcome);
+    EXPECT_EQ(r.summary.contacts, 0) << cost;
+  }
+}
+
+TEST(DwaEpisode, NeverHitsAWallOfStaticObstaclesOver20Seeds) {
+  // It may stop in front of the wall (a local minimum, as DWA has no plan
+  // round it) but it must not touch it.
+  const auto summaries = test::run_seeds(test::static_wall_yaml, "dwa", 1, 20);
+  int successes = 0;
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const EpisodeSummary& s = summaries[i];
+    EXPECT_FALSE(s.any_collision) << "seed " << i + 1 << ": " << to_string(s.outcome);
+    EXPECT_NE(s.outcome, Outcome::collision) << "seed " << i + 1;
+    EXPECT_NE(s.outcome, Outcome::out_of_bounds) << "seed " << i + 1;
+    successes += s.outcome == Outcome::success;
+  }
+  RecordProperty("successes", successes);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "planners/nmpc.hpp"
+#include "episode_util.hpp"
 #include "snapshot_util.hpp"
 
 namespace vomcts {
@@ -42,6 +43,8 @@ TEST(NmpcObjective, AnalyticGradientMatchesFiniteDifferences) {
     settings.kappa = rng.uniform(2.0, 8.0);
     settings.discount_penalties = trial % 2 == 0;
     settings.range = trial % 3 == 0 ? 0.0 : 5.0;
+    settings.inflation_time = rng.uniform(0.0, 3.0);
+    settings.constraint_steps = static_cast<int>(rng.below(7));
     const int controls = settings.controls > 0 ? settings.controls : settings.horizon;
     const std::vector<double> u = random_controls(rng, controls, 0.3);
     // Obstacles near the predicted positions, so every penalty has a slope.
@@ -78,6 +81,31 @@ TEST(NmpcObjective, AnalyticGradientMatchesFiniteDifferences) {
     ASSERT_GT(norm(numeric), 1e-3) << "trial " << trial << ": a flat problem tests nothing";
     EXPECT_LT(norm(diff) / norm(numeric), 1e-5) << "trial " << trial;
 
+    // The hard clearance constraints' Jacobian, the same way.
+    const int m = objective.constraint_count();
+    if (settings.constraint_steps > 0) {
+      EXPECT_GT(m, 0) << "trial " << trial << ": obstacles sit next to the path";
+    }
+    if (m > 0) {
+      std::vector<double> jac(static_cast<std::size_t>(m) * u.size()), c(m), cp(m), cm(m);
+      objective.constraints(u.data(), c.data(), jac.data());
+      double err = 0.0, scale = 0.0;
+      for (std::size_t i = 0; i < u.size(); ++i) {
+        x[i] = u[i] + h;
+        objective.constraints(x.data(), cp.data(), nullptr);
+        x[i] = u[i] - h;
+        objective.constraints(x.data(), cm.data(), nullptr);
+        x[i] = u[i];
+        for (int r = 0; r < m; ++r) {
+          const double fd = (cp[r] - cm[r]) / (2 * h);
+          err += std::pow(jac[r * u.size() + i] - fd, 2);
+          scale += fd * fd;
+        }
+      }
+      ASSERT_GT(scale, 0.0) << "trial " << trial;
+      EXPECT_LT(std::sqrt(err / scale), 1e-5) << "trial " << trial;
+    }
+
     // The penalties are part of what was checked: without them the cost drops.
     NmpcSettings free = settings;
     free.collision_weight = 0.0;
@@ -93,6 +121,8 @@ TEST(NmpcObjective, PenaltyIsHalfTheWeightAtContact) {
   NmpcSettings settings;
   settings.horizon = 1;
   settings.wall_weight = 0.0;
+  settings.margin = 0.0;
+  settings.inflation_time = 0.0;
   const std::vector<double> u = {0.0, 0.0};
   NmpcSettings free = settings;
   free.collision_weight = 0.0;
@@ -281,6 +311,58 @@ TEST(Nmpc, HeadsForTheGoalInTheOpen) {
   const PlanResult r = make("nmpc")->plan(s, rng);
   EXPECT_NEAR(r.action.speed, s.robot.max_speed, 1e-3);
   EXPECT_NEAR(r.action.heading, kPi / 4, 0.05);
+}
+
+}  // namespace
+}  // namespace vomcts
+
+// ------------------------------------------------------------ whole episodes
+
+namespace vomcts {
+namespace {
+
+TEST(NmpcEpisode, ReachesTheGoalNearlyAsFastAsTheStraightLine) {
+  const Scenario empty = parse_scenario(test::kEmptyMap, "empty.yaml");
+  const int straight = test::straight_line_steps(empty);  // 37 for the paper's start and goal
+  const EpisodeRecord r = test::run_planner(test::kEmptyMap, "nmpc", 1);
+  ASSERT_EQ(r.summary.outcome, Outcome::success) << to_string(r.summary.outcome);
+  EXPECT_LE(r.summary.steps, static_cast<int>(std::floor(1.1 * straight)))
+      << "straight line: " << straight << " steps";
+}
+
+TEST(NmpcEpisode, GoesRoundAStaticObstacleOnTheStraightLine) {
+  const std::string yaml = std::string(test::kEmptyMap) +
+                           "obstacles: [{position: [5, 5], radius: 0.2, max_speed: 0, behaviour: static}]\n";
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const EpisodeRecord r = test::run_planner(yaml, "nmpc", seed);
+    EXPECT_EQ(r.summary.outcome, Outcome::success) << "seed " << seed << ": " << to_string(r.summary.outcome);
+    EXPECT_EQ(r.summary.contacts, 0) << "seed " << seed;
+    EXPECT_GT(r.summary.min_clearance, 0.0) << "seed " << seed;
+    // Round it, not through it: some step passes the obstacle off the line.
+    double off_line = 0.0;
+    for (const StepRecord& st : r.steps)
+      off_line = std::max(off_line, std::abs(st.robot.position.x() - st.robot.position.y()) / std::sqrt(2.0));
+    EXPECT_GT(off_line, 0.45) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace vomcts
+
+namespace vomcts {
+namespace {
+
+TEST(NmpcEpisode, NeverHitsAWallOfStaticObstacles) {
+  // Hard clearance constraints on the first steps, and the executed step
+  // checked against them: static obstacles are never touched (the robot may
+  // stop in front of the wall: a local minimum).
+  const auto summaries = test::run_seeds(test::static_wall_yaml, "nmpc", 1, 10);
+  int successes = 0;
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    EXPECT_FALSE(summaries[i].any_collision) << "seed " << i + 1 << ": " << to_string(summaries[i].outcome);
+    successes += summaries[i].outcome == Outcome::success;
+  }
+  RecordProperty("successes", successes);
 }
 
 }  // namespace
