@@ -2,8 +2,10 @@
 
 #include "core/error.hpp"
 #include "planners/dwa.hpp"
+#include "planners/mcts/mcts.hpp"
 #include "planners/nmpc.hpp"
 #include "planners/simple.hpp"
+#include "planners/vo/vo_planner.hpp"
 
 namespace vomcts {
 
@@ -12,6 +14,8 @@ const std::vector<PlannerInfo>& planner_registry() {
     std::vector<PlannerInfo> all;
     // One line per planner family; each declares its own parameters.
     append_simple_planners(all);
+    append_mcts_planners(all);
+    append_vo_planners(all);
     append_dwa_planners(all);
     append_nmpc_planners(all);
     return all;
