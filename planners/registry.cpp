@@ -1,7 +1,9 @@
 #include "planners/registry.hpp"
 
 #include "core/error.hpp"
+#include "planners/dwa.hpp"
 #include "planners/mcts/mcts.hpp"
+#include "planners/nmpc.hpp"
 #include "planners/simple.hpp"
 #include "planners/vo/vo_planner.hpp"
 
@@ -14,6 +16,8 @@ const std::vector<PlannerInfo>& planner_registry() {
     append_simple_planners(all);
     append_mcts_planners(all);
     append_vo_planners(all);
+    append_dwa_planners(all);
+    append_nmpc_planners(all);
     return all;
   }();
   return registry;
