@@ -16,6 +16,11 @@ planners:
   - name: mcts_vo2
     grid: {simulations: [10, 100, 400]}
   - vo_planner
+  # The baselines twice: as the authors' code formulates them (REFERENCE.md §6,
+  # what the paper's Figure 3 shows) and as vomcts' own, stronger versions
+  # (docs/baselines.md).
+  - {name: dwa, label: dwa_reference, params: {cost: reference}}
+  - nmpc_reference
   - dwa
   - nmpc
 report:
@@ -24,8 +29,11 @@ report:
   figures:
     - name: comparison
       title: "Figure 3 (smoke)"
-      planners: [mcts_vo_tree, mcts, nmpc, dwa, vo_planner]
-      no_band: [nmpc]   # as the paper: its std would swamp the plot
+      planners: [mcts_vo_tree, mcts, nmpc_reference, dwa_reference, vo_planner]
+      no_band: [nmpc_reference]   # as the paper: its std would swamp the plot
     - name: ablation
       title: "Figure 4 (smoke)"
       planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout]
+    - name: baselines
+      title: "Figure 3, vomcts baselines"
+      planners: [mcts_vo_tree, mcts, nmpc, dwa, vo_planner]
