@@ -201,3 +201,40 @@ INSTANTIATE_TEST_SUITE_P(Malformed, BadSweepSpec, testing::ValuesIn(kBadSpecs),
 
 }  // namespace
 }  // namespace vomcts
+
+namespace vomcts {
+namespace {
+
+TEST(SweepSpec, ShippedSpecsLoadAndExpandToThePaperProtocol) {
+  const std::string dir = std::string(VOMCTS_SOURCE_DIR) + "/experiments/";
+  const Sweep paper = load_sweep(dir + "paper.yaml");
+  // 4 MCTS variants x 6 m + vo_planner + 4 baselines, 50 seeds each.
+  EXPECT_EQ(paper.cells.size(), (4u * 6u + 5u) * 50u);
+  EXPECT_TRUE(paper.notes.empty());
+  EXPECT_EQ(paper.report.x, "simulations");
+  EXPECT_EQ(paper.report.figures.size(), 3u);
+  std::set<std::string> planners;
+  for (const Cell& c : paper.cells) planners.insert(c.planner_name);
+  for (const char* p : {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2", "vo_planner", "dwa",
+                        "nmpc", "nmpc_reference"})
+    EXPECT_TRUE(planners.count(p)) << p;
+  EXPECT_EQ(load_sweep(dir + "smoke.yaml").cells.size(), (4u * 3u + 5u) * 10u);
+  EXPECT_EQ(load_sweep(dir + "semantics.yaml").cells.size(), 4u * 5u * 50u);
+
+  // The playback spec reads the reference's files beside the repository, and
+  // skips (with a note per scenario) when they are not there.
+  const Sweep playback = load_sweep(dir + "paper_playback.yaml");
+  if (std::filesystem::exists(std::string(VOMCTS_SOURCE_DIR) + "/../shared/paper/obstacles/obs_49.csv")) {
+    EXPECT_EQ(playback.cells.size(), 2u * 29u * 50u);
+    EXPECT_TRUE(playback.notes.empty());
+    EXPECT_EQ(playback.cells[0].world->episode.collision, CollisionMode::step_end);
+  } else {
+    EXPECT_TRUE(playback.cells.empty());
+    ASSERT_EQ(playback.notes.size(), 2u);
+    EXPECT_NE(playback.notes[0].find("50 of 50 obstacle files not found"), std::string::npos)
+        << playback.notes[0];
+  }
+}
+
+}  // namespace
+}  // namespace vomcts
