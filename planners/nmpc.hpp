@@ -1,13 +1,14 @@
 #pragma once
 // Nonlinear model predictive control, the paper's NMPC baseline (§6), in two
 // formulations over the same model: the robot as a single integrator
-// p_{k+1} = p_k + u_k t_s over a horizon of N steps, obstacles held static at
-// their observed positions (the planner cannot know their motion).
+// p_{k+1} = p_k + u_k t_s over a horizon of N steps, obstacles at their
+// observed positions (the planner cannot know their motion).
 //
 // - `nmpc`: a smooth cost (discounted goal distance + logistic collision and
 //   wall penalties, as atb033's NMPC) with analytic gradients, solved by
-//   NLopt's SLSQP under |u_k| <= v_max, warm-started from the previous
-//   solution shifted by one step.
+//   NLopt's SLSQP under |u_k| <= v_max and hard clearance constraints on the
+//   first steps, obstacles grown by how far they could walk, warm-started
+//   from the previous solution shifted by one step.
 // - `nmpc_reference`: the authors' cost (goal bonus, +100 per predicted point
 //   inside an obstacle, per-axis bounds from the goal direction), solved with
 //   an NLopt global algorithm under an evaluation budget, like their dual
