@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planners/vo/escape.hpp"
+
 namespace vomcts {
 
 namespace {
@@ -201,6 +203,9 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
     const std::size_t per_node =
         std::max(t.offsets.size() * t.speeds.size(), 2 * static_cast<std::size_t>(t.heading_count));
     t.nodes.reserve(static_cast<std::size_t>(s.simulations) + 1);
+    // A path is at most one edge per tree level: escape's one-action nodes
+    // can make the tree a chain of depth m.
+    t.path.reserve(static_cast<std::size_t>(std::min(s.simulations, s.depth)) + 1);
     t.edges.reserve((static_cast<std::size_t>(s.simulations) + 1) * per_node);
   }
   t.vo.compute(snapshot.robot.position, snapshot.robot.heading, t.root_vo);
@@ -242,6 +247,7 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
   sc["safe_actions"] = safe;
   sc["best_q"] = best ? best->q : 0.0;
   sc["obstacles_modelled"] = static_cast<double>(t.model.obstacle_count());
+  add_fallback_stats(t.root_vo, result.stats);
   result.stats.safe_forward = t.root_vo.forward;
   result.stats.safe_backward = t.root_vo.backward;
   result.stats.vo_computed = true;

@@ -50,6 +50,9 @@ class SafeSetBuilder {
   /// each at least kMinSafeWidth long (a zero-width window gives its one
   /// heading as [h, h] when safe), lo in [-pi, pi), hi = lo + length.
   void finish(std::vector<AngleInterval>& out);
+  /// Makes room for `arcs` forbid() calls, so that building allocates nothing.
+  /// (An arc may split in two at the window's ends.)
+  void reserve(std::size_t arcs) { cuts_.reserve(2 * arcs); }
 
  private:
   void add_cut(double x0, double x1);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "planners/vo/escape.hpp"
 
 namespace vomcts {
 
@@ -11,6 +12,12 @@ VoGeometry vo_geometry_from_string(const std::string& name) {
   if (name == "endpoint") return VoGeometry::endpoint;
   if (name == "cone") return VoGeometry::cone;
   throw Error(detail::concat("vo_geometry: '", name, "' is not one of endpoint | cone"));
+}
+
+VoFallback vo_fallback_from_string(const std::string& name) {
+  if (name == "stop") return VoFallback::stop;
+  if (name == "escape") return VoFallback::escape;
+  throw Error(detail::concat("vo_fallback: '", name, "' is not one of stop | escape"));
 }
 
 std::vector<ParamSpec> vo_param_specs() {
@@ -24,6 +31,9 @@ std::vector<ParamSpec> vo_param_specs() {
       ParamSpec::boolean("vo_inside_stops", false,
                          "VO endpoint: robot inside an inflated disc -> nothing safe "
                          "(Algorithm 1) instead of the code's end-point test"),
+      ParamSpec::choice("vo_fallback", "stop", {"stop", "escape"},
+                        "VO, nothing safe: stop (Algorithm 1, the paper) or escape (the "
+                        "least-unsafe actions: largest one-step margin)"),
   };
 }
 
@@ -33,6 +43,7 @@ VoSettings vo_settings_from(const Params& p) {
   s.safety_margin = p.real("safety_margin");
   s.obstacle_range = p.real("obstacle_range");
   s.inside_stops = p.boolean("vo_inside_stops");
+  s.fallback = vo_fallback_from_string(p.text("vo_fallback"));
   return s;
 }
 
@@ -42,6 +53,14 @@ void VoWorld::clear() {
   radius.clear();
   body.clear();
   walls.clear();
+}
+
+void VoWorld::reserve(std::size_t obstacles, std::size_t wall_count) {
+  x.reserve(obstacles);
+  y.reserve(obstacles);
+  radius.reserve(obstacles);
+  body.reserve(obstacles);
+  walls.reserve(wall_count);
 }
 
 void VoWorld::add_obstacle(const Vec2& centre, double inflated_radius, double body_radius) {
@@ -192,6 +211,21 @@ void VelocityObstacles::reset(const Snapshot& snapshot, const VoSettings& settin
   forward_speed_ = snapshot.robot.max_speed;
   const std::vector<double> speeds = action_speeds(snapshot.spec().action_space, snapshot.robot);
   backward_speed_ = !speeds.empty() && speeds.front() < 0.0 ? speeds.front() : 0.0;
+  // Up to two arcs per obstacle (end point, body) and three per wall, each
+  // at most two cuts, and one safe interval more than cuts: reserved once per
+  // step, so that states the search has not met before allocate nothing.
+  const std::size_t arcs = 2 * world_.x.size() + 3 * world_.walls.size();
+  builder_.reserve(arcs);
+  max_intervals_ = 2 * arcs + 1;
+  fallback_ = settings.fallback;
+  if (fallback_ == VoFallback::escape) {
+    ordinary_action_offsets(snapshot, ordinary_offsets_, ordinary_speeds_);
+    // Sized once per step, so that escape in the search allocates nothing.
+    const std::size_t candidates = ordinary_offsets_.size() * ordinary_speeds_.size();
+    escape_scratch_.candidates.reserve(candidates);
+    escape_scratch_.margins.reserve(candidates);
+    escape_scratch_.binding.reserve(world_.x.size(), world_.walls.size());
+  }
 }
 
 void VelocityObstacles::compute(const Vec2& position, double heading, VoHeadings& out) {
@@ -206,6 +240,8 @@ void VelocityObstacles::compute_forward_first(const Vec2& position, double headi
 void VelocityObstacles::compute_sets(const Vec2& position, double heading, bool forward_first,
                                      VoHeadings& out) {
   const HeadingWindow window{heading, max_turn_};
+  out.forward.reserve(max_intervals_);
+  out.backward.reserve(max_intervals_);
   out.forward_speed = forward_speed_;
   out.backward_speed = backward_speed_;
   bool constrained = safe_headings(world_, position, window, forward_speed_, dt_, builder_,
@@ -218,6 +254,13 @@ void VelocityObstacles::compute_sets(const Vec2& position, double heading, bool 
     out.backward.clear();
   }
   out.constrained = constrained;
+  out.escape.clear();
+  out.escape_margin = 0.0;
+  if (fallback_ == VoFallback::escape && !out.any_safe()) {
+    out.escape.reserve(escape_scratch_.candidates.capacity());
+    out.escape_margin = least_unsafe_actions(world_, position, heading, ordinary_offsets_,
+                                             ordinary_speeds_, dt_, escape_scratch_, out.escape);
+  }
 }
 
 void append_ordinary_actions(double heading, const std::vector<double>& offsets,
@@ -235,6 +278,10 @@ void append_vo_actions(const VoHeadings& vo, double heading, int heading_count,
     return;
   }
   if (!vo.any_safe()) {
+    if (!vo.escape.empty()) {  // vo_fallback escape: the least-unsafe moving actions
+      out.insert(out.end(), vo.escape.begin(), vo.escape.end());
+      return;
+    }
     // Nothing is safe either way: stand still, free to face anywhere.
     for (int k = 0; k < heading_count; ++k)
       out.push_back({0.0, wrap_angle(-kPi + kTwoPi * k / heading_count)});

@@ -51,15 +51,26 @@ enum class VoGeometry {
 /// "endpoint" / "cone"; throws vomcts::Error for anything else.
 VoGeometry vo_geometry_from_string(const std::string& name);
 
+/// What a VO planner does when no heading is safe at v_max nor at the
+/// backward speed (docs/planners.md, "When nothing is safe").
+enum class VoFallback {
+  stop,    ///< Algorithm 1: stand still (speed 0, free to face anywhere)
+  escape,  ///< the least-unsafe actions of the ordinary action set (planners/vo/escape.hpp)
+};
+
+/// "stop" / "escape"; throws vomcts::Error for anything else.
+VoFallback vo_fallback_from_string(const std::string& name);
+
 struct VoSettings {
   VoGeometry geometry = VoGeometry::endpoint;
   double safety_margin = 0.0;  ///< m, added to every inflated radius and to the wall clearance
   double obstacle_range = 5.0; ///< m, obstacles farther from the robot (centre to centre) are ignored
   bool inside_stops = false;   ///< endpoint: robot inside an inflated disc -> nothing safe (Algorithm 1)
+  VoFallback fallback = VoFallback::stop;  ///< when nothing is safe
 };
 
 /// The parameters every VO-using planner declares: vo_geometry, safety_margin,
-/// obstacle_range, vo_inside_stops.
+/// obstacle_range, vo_inside_stops, vo_fallback.
 std::vector<ParamSpec> vo_param_specs();
 /// Reads them back.
 VoSettings vo_settings_from(const Params& params);
@@ -78,7 +89,15 @@ struct VoWorld {
   /// robot; every radius and the wall clearance include kVoSlack.
   void build(const Snapshot& snapshot, const VoSettings& settings);
   void clear();
+  void reserve(std::size_t obstacles, std::size_t wall_count);
   void add_obstacle(const Vec2& centre, double inflated_radius, double body_radius);
+};
+
+/// Storage reused by least_unsafe_actions() (planners/vo/escape.hpp).
+struct EscapeScratch {
+  VoWorld binding;                ///< the obstacles and walls that can decide a margin
+  std::vector<Action> candidates;
+  std::vector<double> margins;    ///< m, of each candidate
 };
 
 /// VO-safe action headings for a robot at `position` that may turn within
@@ -99,6 +118,10 @@ struct VoHeadings {
   double forward_speed = 0.0;           ///< m/s, v_max
   double backward_speed = 0.0;          ///< m/s, < 0; 0 when the action set has no backward speed
   bool constrained = false;             ///< some constraint cut either set
+  /// Nothing safe and the fallback is escape: the least-unsafe moving actions
+  /// (escape.hpp). Empty otherwise, and when standing still is least unsafe.
+  std::vector<Action> escape;
+  double escape_margin = 0.0;  ///< m, the largest one-step margin (escape_score()), when escape ran
   bool any_safe() const { return !forward.empty() || !backward.empty(); }
 };
 
@@ -119,6 +142,10 @@ class VelocityObstacles {
   void compute_sets(const Vec2& position, double heading, bool forward_first, VoHeadings& out);
   VoWorld world_;
   SafeSetBuilder builder_;
+  std::size_t max_intervals_ = 1;  ///< bound on the safe intervals of one set
+  VoFallback fallback_ = VoFallback::stop;
+  std::vector<double> ordinary_offsets_, ordinary_speeds_;  ///< escape's candidates
+  EscapeScratch escape_scratch_;
   double dt_ = 1.0;
   double max_turn_ = 1.9;
   double forward_speed_ = 0.3;
@@ -131,8 +158,9 @@ class VelocityObstacles {
 ///   - nothing constrains: the ordinary action set;
 ///   - else forward_speed x `heading_count` headings spread over vo.forward,
 ///     backward_speed x `heading_count` headings spread over vo.backward;
-///   - nothing safe either way: speed 0 x `heading_count` headings evenly
-///     around the full circle.
+///   - nothing safe either way: vo.escape when it holds actions (vo_fallback
+///     escape), else speed 0 x `heading_count` headings evenly around the
+///     full circle.
 /// `scratch` holds headings in between.
 void append_vo_actions(const VoHeadings& vo, double heading, int heading_count,
                        const std::vector<double>& ordinary_offsets,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planners/vo/escape.hpp"
 #include "planners/vo/vo_sampler.hpp"
 
 namespace vomcts {
@@ -31,6 +32,7 @@ class VoPlanner final : public Planner {
     r.stats.vo_computed = true;
     r.stats.scalars["safe_forward_length"] = set_length(headings_.forward);
     r.stats.scalars["safe_backward_length"] = set_length(headings_.backward);
+    add_fallback_stats(headings_, r.stats);
     return r;
   }
 

@@ -4,7 +4,11 @@ namespace vomcts {
 
 Action sample_vo_action(const VoHeadings& vo, double goal_direction, const SamplerSettings& s,
                         Rng& rng) {
-  if (!vo.any_safe()) return {0.0, wrap_angle(rng.uniform(-kPi, kPi))};
+  if (!vo.any_safe()) {
+    if (!vo.escape.empty())  // vo_fallback escape: one of the least-unsafe actions
+      return vo.escape[static_cast<std::size_t>(rng.below(vo.escape.size()))];
+    return {0.0, wrap_angle(rng.uniform(-kPi, kPi))};
+  }
   const bool forward = !vo.forward.empty();
   const std::vector<AngleInterval>& set = forward ? vo.forward : vo.backward;
   const double speed = forward ? vo.forward_speed : vo.backward_speed;

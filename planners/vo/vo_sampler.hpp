@@ -38,11 +38,12 @@ inline Action sample_free_action(const Vec2& position, double heading, const Vec
 
 /// The rollout policy with VO. It samples from the forward safe headings at
 /// v_max when there are any, else from the backward ones at the backward
-/// speed (as the authors' code does), else stands still: speed 0, a heading
-/// uniform on the circle. With probability epsilon: a heading uniform over
-/// that set. Otherwise up to `attempts` headings uniform in goal direction
-/// +- delta, and the first inside the set is taken; if none is, a safe
-/// interval is chosen uniformly and a heading uniformly inside it.
+/// speed (as the authors' code does), else takes one of vo.escape uniformly
+/// (vo_fallback escape) or, when that is empty, stands still: speed 0, a
+/// heading uniform on the circle. With probability epsilon: a heading
+/// uniform over that set. Otherwise up to `attempts` headings uniform in goal
+/// direction +- delta, and the first inside the set is taken; if none is, a
+/// safe interval is chosen uniformly and a heading uniformly inside it.
 Action sample_vo_action(const VoHeadings& vo, double goal_direction, const SamplerSettings& s,
                         Rng& rng);
 
