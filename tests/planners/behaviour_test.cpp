@@ -26,6 +26,32 @@ struct Tally {
   int moving_collision = 0; ///< ... with the robot moving (the paper's collision rate)
   int out_of_bounds = 0;
   int timeout = 0;
+  /// ... in a step where nothing was VO-safe and vo_fallback=escape moved the
+  /// robot: the collisions while moving that VO's guarantee does not cover.
+  int escape_collision = 0;
+  std::vector<std::uint64_t> hashes;  ///< per episode, in job order
+};
+
+/// Forwards to a planner and remembers whether its last decision was escape's.
+class Watched final : public Planner {
+ public:
+  explicit Watched(std::unique_ptr<Planner> inner) : inner_(std::move(inner)) {}
+  const std::string& name() const override { return inner_->name(); }
+  void reset() override {
+    inner_->reset();
+    escaped_ = false;
+  }
+  PlanResult plan(const Snapshot& snapshot, Rng& rng) override {
+    PlanResult r = inner_->plan(snapshot, rng);
+    const auto it = r.stats.scalars.find("escape_actions");
+    escaped_ = it != r.stats.scalars.end() && it->second > 0.0 && r.action.speed != 0.0;
+    return r;
+  }
+  bool escaped() const { return escaped_; }
+
+ private:
+  std::unique_ptr<Planner> inner_;
+  bool escaped_ = false;
 };
 
 /// Runs `planner` with `params` (name=value) on each scenario for each seed,
@@ -40,18 +66,20 @@ Tally run_all(const std::vector<const Scenario*>& scenarios, const std::string& 
   for (const Scenario* s : scenarios)
     for (int seed = 1; seed <= seeds; ++seed) jobs.push_back({s, static_cast<std::uint64_t>(seed)});
   std::vector<EpisodeSummary> summaries(jobs.size());
+  std::vector<char> escaped(jobs.size(), 0);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     Params p = default_params(planner);
     for (const std::string& a : params) p.set_assignment(a);
-    const auto instance = make_planner(planner, p);
+    Watched instance(make_planner(planner, p));
     for (std::size_t j; (j = next.fetch_add(1)) < jobs.size();) {
       RunOptions options;
       options.planner_name = planner;
       options.planner_params = p;
       options.seed = jobs[j].seed;
       options.keep_steps = false;
-      summaries[j] = run_episode(*jobs[j].scenario, *instance, options).summary;
+      summaries[j] = run_episode(*jobs[j].scenario, instance, options).summary;
+      escaped[j] = instance.escaped();  // the decision of the last step
     }
   };
   const unsigned threads = std::max(2u, std::thread::hardware_concurrency());
@@ -59,8 +87,11 @@ Tally run_all(const std::vector<const Scenario*>& scenarios, const std::string& 
   for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   Tally tally;
-  for (const EpisodeSummary& s : summaries) {
+  for (std::size_t j = 0; j < summaries.size(); ++j) {
+    const EpisodeSummary& s = summaries[j];
     ++tally.episodes;
+    tally.escape_collision += s.outcome == Outcome::collision && escaped[j];
+    tally.hashes.push_back(s.hash);
     tally.success += s.outcome == Outcome::success;
     tally.collision += s.outcome == Outcome::collision;
     tally.moving_collision += s.outcome == Outcome::collision && s.collided_while_moving;
@@ -71,13 +102,14 @@ Tally run_all(const std::vector<const Scenario*>& scenarios, const std::string& 
 }
 
 void report(const std::string& what, const Tally& t) {
-  std::printf("[ counts   ] %s: %d episodes, %d success, %d collision (%d moving), %d out of "
-              "bounds, %d timeout\n",
+  std::printf("[ counts   ] %s: %d episodes, %d success, %d collision (%d moving, %d of them "
+              "escaping), %d out of bounds, %d timeout\n",
               what.c_str(), t.episodes, t.success, t.collision, t.moving_collision,
-              t.out_of_bounds, t.timeout);
+              t.escape_collision, t.out_of_bounds, t.timeout);
   ::testing::Test::RecordProperty(what + "_success", t.success);
   ::testing::Test::RecordProperty(what + "_collision", t.collision);
   ::testing::Test::RecordProperty(what + "_moving_collision", t.moving_collision);
+  ::testing::Test::RecordProperty(what + "_escape_collision", t.escape_collision);
 }
 
 Scenario scenario(const std::string& file) {
@@ -94,6 +126,32 @@ std::string paper_obstacles_dir() {
   return "";
 }
 
+/// The reference's obstacle files as playback scenarios with step-end collisions.
+std::vector<Scenario> reference_playbacks() {
+  const std::string dir = paper_obstacles_dir();
+  std::vector<Scenario> scenarios;
+  if (dir.empty()) return scenarios;
+  for (int i = 0; i < 20; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "obs_%02d.csv", i);
+    scenarios.push_back(parse_scenario(
+        "name: playback\n"
+        "map: {width: 10, height: 10}\n"
+        "robot: {start: [1, 1], heading: 0.39269908169872414, goal: [9, 9], min_speed: -0.1}\n"
+        "obstacles:\n"
+        "  - {playback: " + dir + "/" + name + ", radius: 0.2, max_speed: 0.2}\n"
+        "episode: {dt: 1.0, substeps: 20, max_steps: 1000, collision: step_end, seed: 1}\n",
+        name));
+  }
+  return scenarios;
+}
+
+std::vector<const Scenario*> pointers(const std::vector<Scenario>& scenarios) {
+  std::vector<const Scenario*> out;
+  for (const Scenario& s : scenarios) out.push_back(&s);
+  return out;
+}
+
 TEST(Behaviour, StaticObstaclesVoPlannersNeverCollide) {
   const Scenario s = scenario("static.yaml");
   for (const auto& [planner, params] :
@@ -103,6 +161,16 @@ TEST(Behaviour, StaticObstaclesVoPlannersNeverCollide) {
     report("static_" + planner, t);
     EXPECT_EQ(t.collision, 0) << planner;
     EXPECT_EQ(t.out_of_bounds, 0) << planner;
+    // The other fallback (the default is stop): escape must not collide
+    // either. Among static obstacles no move beats standing still
+    // (planners/vo/escape.hpp), so the episodes are the very same.
+    std::vector<std::string> escape = params;
+    escape.push_back("vo_fallback=escape");
+    const Tally e = run_all({&s}, planner, escape, 100);
+    report("static_" + planner + "_escape", e);
+    EXPECT_EQ(e.collision, 0) << planner;
+    EXPECT_EQ(e.out_of_bounds, 0) << planner;
+    EXPECT_EQ(e.hashes, t.hashes) << planner;
   }
 }
 
@@ -128,27 +196,52 @@ TEST(Behaviour, PaperDomainMctsVoTreeReachesTheGoalSafely) {
 }
 
 TEST(Behaviour, ReferenceObstacleMotionMctsVoTreeAtM10) {
-  const std::string dir = paper_obstacles_dir();
-  ASSERT_FALSE(dir.empty()) << "the reference's obstacle files are missing";
-  std::vector<Scenario> scenarios;
-  for (int i = 0; i < 20; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "obs_%02d.csv", i);
-    scenarios.push_back(parse_scenario(
-        "name: playback\n"
-        "map: {width: 10, height: 10}\n"
-        "robot: {start: [1, 1], heading: 0.39269908169872414, goal: [9, 9], min_speed: -0.1}\n"
-        "obstacles:\n"
-        "  - {playback: " + dir + "/" + name + ", radius: 0.2, max_speed: 0.2}\n"
-        "episode: {dt: 1.0, substeps: 20, max_steps: 1000, collision: step_end, seed: 1}\n",
-        name));
-  }
-  std::vector<const Scenario*> all;
-  for (const Scenario& s : scenarios) all.push_back(&s);
+  const std::vector<Scenario> scenarios = reference_playbacks();
+  ASSERT_EQ(scenarios.size(), 20u) << "the reference's obstacle files are missing";
+  const std::vector<const Scenario*> all = pointers(scenarios);
   const Tally t = run_all(all, "mcts_vo_tree", {"simulations=10"}, 1);
   report("playback_mcts_vo_tree_m10", t);
   EXPECT_GE(t.success, 14);  // the reference: 17 of 20
   EXPECT_EQ(t.moving_collision, 0);
+}
+
+TEST(Behaviour, PaperDomainEscapeMovesOnlyWhenNothingIsSafe) {
+  // vo_fallback=escape on the gate above. It collides in the same number of
+  // episodes as stop here (4 of 20, the same seeds, each in the step where
+  // stop is walked into), but moving: the paper's "collision while moving"
+  // then counts them. Every one of them must be in an escape step; a
+  // collision while moving on a VO-safe action is a failure of VO itself.
+  const Scenario s = scenario("paper.yaml");
+  const Tally t = run_all({&s}, "mcts_vo_tree", {"simulations=50", "vo_fallback=escape"}, 20);
+  const Tally plain = run_all({&s}, "mcts", {"simulations=50", "vo_fallback=escape"}, 20);
+  report("paper_mcts_vo_tree_m50_escape", t);
+  EXPECT_GE(t.success, 12);
+  EXPECT_EQ(t.moving_collision, t.escape_collision);
+  EXPECT_GT(plain.collision, t.collision);
+}
+
+TEST(Behaviour, ReferenceObstacleMotionEscapeCollidesLessThanStop) {
+  const std::vector<Scenario> scenarios = reference_playbacks();
+  ASSERT_EQ(scenarios.size(), 20u) << "the reference's obstacle files are missing";
+  const std::vector<const Scenario*> all = pointers(scenarios);
+  // Observed (docs/planners.md, "When nothing is safe"): mcts_vo_tree m 10
+  // 16 success / 4 collisions with stop, 19 / 1 with escape; vo_planner
+  // 14 / 6 and 16 / 4.
+  for (const auto& [planner, params] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"mcts_vo_tree", {"simulations=10"}}, {"vo_planner", {}}}) {
+    std::vector<std::string> stop = params, escape = params;
+    stop.push_back("vo_fallback=stop");
+    escape.push_back("vo_fallback=escape");
+    const Tally st = run_all(all, planner, stop, 1);
+    const Tally es = run_all(all, planner, escape, 1);
+    report("playback_" + planner + "_stop", st);
+    report("playback_" + planner + "_escape", es);
+    EXPECT_EQ(st.moving_collision, 0) << planner;
+    EXPECT_EQ(es.moving_collision, es.escape_collision) << planner;
+    EXPECT_LT(es.collision, st.collision) << planner;
+    EXPECT_GE(es.success, st.success) << planner;
+  }
 }
 
 TEST(Behaviour, EpisodeHashIsStable) {

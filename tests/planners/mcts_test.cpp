@@ -66,17 +66,28 @@ bool vo_in_rollout(const std::string& name) {
   return name == "mcts_vo_rollout" || name == "mcts_vo2";
 }
 
-std::unique_ptr<Planner> make(const std::string& name, int simulations = 20) {
+const char* const kFallbacks[] = {"stop", "escape"};
+
+std::unique_ptr<Planner> make(const std::string& name, int simulations = 20,
+                              const char* fallback = "stop") {
   Params p = default_params(name);
   if (p.has("simulations")) p.set("simulations", std::to_string(simulations));
+  p.set("vo_fallback", fallback);
   return make_planner(name, p);
 }
 
+VoSettings vo_settings(const char* fallback) {
+  VoSettings s;
+  s.fallback = vo_fallback_from_string(fallback);
+  return s;
+}
+
 /// The action must come from the action set the planner is defined over.
-void expect_valid(const std::string& name, const Snapshot& s, const Action& a) {
+void expect_valid(const std::string& name, const Snapshot& s, const Action& a,
+                  const VoSettings& settings = VoSettings{}) {
   if (name == "vo_planner") {
     VelocityObstacles vo;
-    vo.reset(s, VoSettings{});
+    vo.reset(s, settings);
     VoHeadings h;
     vo.compute(s.robot.position, s.robot.heading, h);
     if (!h.forward.empty()) {
@@ -85,6 +96,8 @@ void expect_valid(const std::string& name, const Snapshot& s, const Action& a) {
     } else if (!h.backward.empty()) {
       EXPECT_EQ(a.speed, h.backward_speed);
       EXPECT_TRUE(set_contains(h.backward, a.heading, 1e-12)) << a.heading;
+    } else if (!h.escape.empty()) {
+      EXPECT_TRUE(contains_action(h.escape, a)) << "(" << a.speed << ", " << a.heading << ")";
     } else {
       EXPECT_EQ(a.speed, 0.0);
     }
@@ -92,7 +105,7 @@ void expect_valid(const std::string& name, const Snapshot& s, const Action& a) {
   }
   std::vector<Action> set;
   if (vo_in_tree(name)) {
-    set = vo_action_set(s, VoSettings{});
+    set = vo_action_set(s, settings);
   } else {
     build_action_set(s.spec().action_space, s.robot, s.spec().dt, set);
   }
@@ -101,13 +114,16 @@ void expect_valid(const std::string& name, const Snapshot& s, const Action& a) {
 
 TEST(Planners, ReturnActionsOfTheirActionSetOnRandomSnapshots) {
   const auto problem = paper_problem();
-  Rng gen(derive_seed(3, "random_snapshots"));
-  for (const char* name : kPlanners) {
-    const auto planner = make(name);
-    for (int n = 0; n < 150; ++n) {
-      const Snapshot s = random_snapshot(*problem, gen);
-      Rng rng(derive_seed(5, "planner", static_cast<std::uint64_t>(n)));
-      expect_valid(name, s, planner->plan(s, rng).action);
+  for (const char* fallback : kFallbacks) {
+    Rng gen(derive_seed(3, "random_snapshots"));
+    for (const char* name : kPlanners) {
+      SCOPED_TRACE(std::string(name) + " " + fallback);
+      const auto planner = make(name, 20, fallback);
+      for (int n = 0; n < 150; ++n) {
+        const Snapshot s = random_snapshot(*problem, gen);
+        Rng rng(derive_seed(5, "planner", static_cast<std::uint64_t>(n)));
+        expect_valid(name, s, planner->plan(s, rng).action, vo_settings(fallback));
+      }
     }
   }
 }
@@ -159,14 +175,16 @@ std::vector<Snapshot> degenerate_snapshots(std::vector<std::unique_ptr<ProblemSp
 TEST(Planners, ReturnActionsOfTheirActionSetOnDegenerateSnapshots) {
   std::vector<std::unique_ptr<ProblemSpec>> problems;
   const auto snapshots = degenerate_snapshots(problems);
-  for (const char* name : kPlanners) {
-    const auto planner = make(name, 60);
-    for (std::size_t n = 0; n < snapshots.size(); ++n) {
-      SCOPED_TRACE(std::string(name) + " snapshot " + std::to_string(n));
-      Rng rng(derive_seed(9, "planner", n));
-      const PlanResult r = planner->plan(snapshots[n], rng);
-      expect_valid(name, snapshots[n], r.action);
-      EXPECT_TRUE(r.stats.vo_computed);
+  for (const char* fallback : kFallbacks) {
+    for (const char* name : kPlanners) {
+      const auto planner = make(name, 60, fallback);
+      for (std::size_t n = 0; n < snapshots.size(); ++n) {
+        SCOPED_TRACE(std::string(name) + " " + fallback + " snapshot " + std::to_string(n));
+        Rng rng(derive_seed(9, "planner", n));
+        const PlanResult r = planner->plan(snapshots[n], rng);
+        expect_valid(name, snapshots[n], r.action, vo_settings(fallback));
+        EXPECT_TRUE(r.stats.vo_computed);
+      }
     }
   }
 }
@@ -286,33 +304,51 @@ TEST(Mcts, AnytimeModeReportsTheSimulationsRun) {
 TEST(Mcts, SearchAllocatesNothingPerSimulation) {
   // After a warm-up at the largest m, a step's allocations (the result's
   // statistics, the per-step setup) must not grow with the simulations run:
-  // the node pool and the scratch buffers are reused.
+  // the node pool and the scratch buffers are reused. With escape the
+  // rollouts leave boxed-in states the stop fallback would sit in, so they
+  // meet states the warm-up did not: the VO buffers are sized per step.
   const auto problem = paper_problem();
   Rng gen(derive_seed(10, "random_snapshots"));
-  Snapshot s = random_snapshot(*problem, gen);
-  add_obstacle(s, s.robot.position + 0.9 * unit(s.robot.heading));  // VO constrains
-  for (const char* name : {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2"}) {
-    Params small = default_params(name), large = default_params(name);
-    small.set("simulations", "50");
-    large.set("simulations", "400");
-    MctsPlanner a(name, mcts_settings_from(small, vo_in_tree(name), vo_in_rollout(name)));
-    MctsPlanner b(name, mcts_settings_from(large, vo_in_tree(name), vo_in_rollout(name)));
-    Rng warm(1);
-    a.plan(s, warm);
-    b.plan(s, warm);
-    b.plan(s, warm);
-    auto count = [&](MctsPlanner& p) {
-      Rng rng(2);
-      g_allocations = 0;
-      g_counting = true;
-      const PlanResult r = p.plan(s, rng);
-      g_counting = false;
-      return g_allocations.load();
-    };
-    const long with_50 = count(a);
-    const long with_400 = count(b);
-    EXPECT_GT(with_50, 0) << "the counter must see the per-step allocations";
-    EXPECT_LE(with_400, with_50) << name;
+  Snapshot constrained = random_snapshot(*problem, gen);
+  add_obstacle(constrained, constrained.robot.position + 0.9 * unit(constrained.robot.heading));
+  // Nothing safe at the root, and often in the tree: escape's scratch is reused too.
+  Snapshot pincer = snapshot_at(*problem, {5, 5}, 0.0);
+  add_obstacle(pincer, Vec2(5, 5) + 0.58 * unit(0.6));
+  add_obstacle(pincer, Vec2(5, 5) + 0.58 * unit(-0.6));
+  struct Case {
+    const Snapshot* snapshot;
+    const char* fallback;
+  };
+  for (const Case& c : {Case{&constrained, "stop"}, Case{&constrained, "escape"},
+                        Case{&pincer, "stop"}, Case{&pincer, "escape"}}) {
+    for (const char* name : {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2"}) {
+      const Snapshot& s = *c.snapshot;
+      const char* fallback = c.fallback;
+      SCOPED_TRACE(std::string(name) + " " + fallback);
+      Params small = default_params(name), large = default_params(name);
+      small.set("simulations", "50");
+      large.set("simulations", "400");
+      small.set("vo_fallback", fallback);
+      large.set("vo_fallback", fallback);
+      MctsPlanner a(name, mcts_settings_from(small, vo_in_tree(name), vo_in_rollout(name)));
+      MctsPlanner b(name, mcts_settings_from(large, vo_in_tree(name), vo_in_rollout(name)));
+      Rng warm(1);
+      a.plan(s, warm);
+      b.plan(s, warm);
+      b.plan(s, warm);
+      auto count = [&](MctsPlanner& p) {
+        Rng rng(2);
+        g_allocations = 0;
+        g_counting = true;
+        const PlanResult r = p.plan(s, rng);
+        g_counting = false;
+        return g_allocations.load();
+      };
+      const long with_50 = count(a);
+      const long with_400 = count(b);
+      EXPECT_GT(with_50, 0) << "the counter must see the per-step allocations";
+      EXPECT_LE(with_400, with_50) << name;
+    }
   }
 }
 
