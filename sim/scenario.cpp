@@ -12,6 +12,7 @@
 #include "core/params.hpp"
 #include "core/rng.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/expectation.hpp"
 #include "sim/yaml_reader.hpp"
 
 namespace vomcts {
@@ -319,7 +320,10 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
             r.text(kv.second, "planner.params." + kv.first.Scalar());
     }
   }
-  if (const YAML::Node x = root["expect"]; x.IsDefined()) s.expect = yaml_to_json(x);
+  if (const YAML::Node x = root["expect"]; x.IsDefined()) {
+    read_expectations(r, x, s.episode.seed);  // validated here so `vomcts check` reports it
+    s.expect = yaml_to_json(x);
+  }
 
   // Box2D moves a body at most b2_maxTranslation (2 m) per Step.
   double fastest = std::max(s.robot.max_speed, -s.robot.min_speed);

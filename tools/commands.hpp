@@ -15,5 +15,6 @@ using Registrar = void (*)(CLI::App& app, Action& chosen);
 void add_planners_command(CLI::App& app, Action& chosen);
 void add_check_command(CLI::App& app, Action& chosen);
 void add_run_command(CLI::App& app, Action& chosen);
+void add_test_command(CLI::App& app, Action& chosen);
 
 }  // namespace vomcts::cli

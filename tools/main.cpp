@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", VOMCTS_VERSION);
   Action chosen;
-  for (Registrar add : {add_planners_command, add_check_command, add_run_command}) add(app, chosen);
+  for (Registrar add : {add_planners_command, add_check_command, add_run_command, add_test_command}) add(app, chosen);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
