@@ -364,6 +364,10 @@ std::string apply_scalar_edits(const std::string& text, std::vector<ScalarEdit> 
   }
   std::sort(located.begin(), located.end(),
             [](const Located& a, const Located& b) { return a.at > b.at; });
+  for (std::size_t i = 1; i < located.size(); ++i)
+    VOMCTS_CHECK(located[i].at + located[i].edit->old_text.size() <= located[i - 1].at,
+                 name_for_errors, ":", located[i].edit->mark.line + 1,
+                 ": two edits of the same text");
   std::string out = text;
   for (const Located& l : located) out.replace(l.at, l.edit->old_text.size(), l.edit->new_text);
   return out;

@@ -27,3 +27,10 @@ vomcts_test_binary(tools sim planners)
 
 # The link lines keep Box2D out of core and planners; this keeps its headers out too.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+
+# The shipped regression cases (scenarios/regression/*.yaml, docs/regression.md):
+# `vomcts test` as a user's CI would run it.
+add_test(NAME regression
+         COMMAND vomcts test ${PROJECT_SOURCE_DIR}/scenarios/regression --jobs 2
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression PROPERTIES LABELS regression TIMEOUT 600)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "core/error.hpp"
@@ -124,9 +125,12 @@ std::string actual_line(const EpisodeSummary& s) {
 int run_tests(const TestArgs& args) {
   int passed = 0, failed = 0;
   std::vector<Case> cases;
+  std::set<std::filesystem::path> seen;  // a file named twice runs once
   for (const std::string& path : args.paths) {
     const bool explicit_file = !std::filesystem::is_directory(path);
     for (const std::string& f : scenario_files(path)) {
+      std::error_code ec;
+      if (!seen.insert(std::filesystem::weakly_canonical(f, ec)).second) continue;
       try {
         auto file = std::make_shared<RegressionFile>(load_regression_file(f));
         VOMCTS_CHECK(!file->cases.empty() || !explicit_file, f, ": no expect: block");
@@ -145,7 +149,8 @@ int run_tests(const TestArgs& args) {
   VOMCTS_CHECK(!cases.empty() || failed > 0, "no expectations (expect: blocks) found in the given paths");
 
   // Hash edits for --update, per file, for cases whose other expectations hold.
-  std::map<const RegressionFile*, std::vector<ScalarEdit>> edits;
+  std::map<std::string, std::vector<ScalarEdit>> edits;  // by path: a stable report order
+  std::map<std::string, const RegressionFile*> edited;
   run_all(cases, args.jobs, [&](std::size_t i, const CaseResult& r) {
     const Expectation& e = *cases[i].expectation;
     if (!r.error.empty()) {
@@ -154,7 +159,8 @@ int run_tests(const TestArgs& args) {
       return;
     }
     if (args.update && r.check.hash_differs && r.check.holds_except_hash()) {
-      edits[cases[i].file.get()].push_back({e.hash_mark, e.hash_text, hash_hex(r.summary.hash)});
+      edits[e.file].push_back({e.hash_mark, e.hash_text, hash_hex(r.summary.hash)});
+      edited[e.file] = cases[i].file.get();
       std::cout << "PASS " << e.label() << ": " << actual_line(r.summary) << " (hash updated, was "
                 << e.hash_text << ")\n";
       ++passed;
@@ -171,8 +177,8 @@ int run_tests(const TestArgs& args) {
     ++failed;
   });
 
-  for (const auto& [file, file_edits] : edits) {
-    const std::string& path = file->scenario.path;
+  for (const auto& [path, file_edits] : edits) {
+    const RegressionFile* file = edited.at(path);
     try {
       // Edit the text as it is now, and only if it is still what was tested.
       const std::string now = read_text_file(path, 64u << 20);

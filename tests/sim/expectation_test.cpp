@@ -243,6 +243,7 @@ TEST(ScalarEdits, RefusesWhenTheTextMoved) {
     EXPECT_NE(std::string(e.what()).find("x.yaml:2:9: cannot update 'new'"), std::string::npos) << e.what();
   }
   EXPECT_THROW(apply_scalar_edits("a\n", {{{5, 0}, "a", "b"}}, "x.yaml"), Error);
+  EXPECT_THROW(apply_scalar_edits("hash: a\n", {{{0, 6}, "a", "b"}, {{0, 6}, "a", "c"}}, "x.yaml"), Error);
 }
 
 }  // namespace
