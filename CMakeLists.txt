@@ -14,6 +14,13 @@ option(VOMCTS_BUILD_RENDER "Build the OSMesa renderer" ON)
 # Warnings apply to our targets only (third-party headers are SYSTEM includes).
 add_library(vomcts_warnings INTERFACE)
 target_compile_options(vomcts_warnings INTERFACE -Wall -Wextra -Wpedantic)
+option(VOMCTS_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything)" OFF)
+if(VOMCTS_FUZZ)
+  # Coverage instrumentation for every target; libFuzzer's main links only into fuzz/.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(VOMCTS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -36,6 +43,9 @@ if(VOMCTS_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
+if(VOMCTS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

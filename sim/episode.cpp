@@ -1,10 +1,12 @@
 #include "sim/episode.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "core/hash.hpp"
+#include "core/params.hpp"
 #include "sim/world.hpp"
 
 namespace vomcts {
@@ -44,9 +46,76 @@ bool snapshot_is_finite(const Snapshot& s) {
   return ok;
 }
 
+/// Drops the non-finite parts of a planner's statistics; returns their names.
+std::vector<std::string> drop_non_finite_stats(PlanStats& stats) {
+  std::vector<std::string> bad;
+  for (auto it = stats.scalars.begin(); it != stats.scalars.end();) {
+    if (std::isfinite(it->second)) {
+      ++it;
+    } else {
+      bad.push_back("'" + it->first + "'");
+      it = stats.scalars.erase(it);
+    }
+  }
+  auto finite_intervals = [](const std::vector<AngleInterval>& v) {
+    for (const AngleInterval& i : v)
+      if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return false;
+    return true;
+  };
+  if (stats.vo_computed && (!finite_intervals(stats.safe_forward) || !finite_intervals(stats.safe_backward))) {
+    bad.push_back("VO safe intervals");
+    stats.safe_forward.clear();
+    stats.safe_backward.clear();
+    stats.vo_computed = false;
+  }
+  for (const RootActionStat& r : stats.root_actions) {
+    if (!action_is_finite(r.action) || !std::isfinite(r.q)) {
+      bad.push_back("root action values");
+      stats.root_actions.clear();
+      break;
+    }
+  }
+  return bad;
+}
+
 }  // namespace
 
 bool action_is_finite(const Action& a) { return std::isfinite(a.speed) && std::isfinite(a.heading); }
+
+PlanResult guarded_plan(Planner& planner, const Snapshot& snap, Rng& rng,
+                        std::vector<std::string>& warnings, double* planning_time) {
+  const double heading = std::isfinite(snap.robot.heading) ? snap.robot.heading : 0.0;
+  const Action stop{0.0, heading};
+  if (!snapshot_is_finite(snap)) {
+    warnings.push_back("non-finite value in the snapshot: planner skipped, robot stopped");
+    return {stop, {}};
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult plan = planner.plan(snap, rng);
+  if (planning_time)
+    *planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!action_is_finite(plan.action)) {
+    warnings.push_back("planner returned a non-finite action: replaced by stop");
+    plan.action = stop;
+  }
+  // A non-finite statistic means the search itself went wrong (an argmax over
+  // NaN values picks anything): do not trust the action it produced either.
+  const std::vector<std::string> bad = drop_non_finite_stats(plan.stats);
+  if (!bad.empty()) {
+    std::string names;
+    for (const std::string& b : bad) names += (names.empty() ? "" : ", ") + b;
+    warnings.push_back("non-finite planner statistics (" + names + "): dropped, robot stopped");
+    plan.action = stop;
+  }
+  // A finite but impossible speed is a planner bug too: clamp, and say so.
+  const double lo = snap.robot.min_speed, hi = snap.robot.max_speed;
+  if (plan.action.speed < lo - 1e-9 || plan.action.speed > hi + 1e-9) {
+    warnings.push_back("planner speed " + format_real(plan.action.speed) + " m/s outside [" +
+                       format_real(lo) + ", " + format_real(hi) + "]: clamped");
+    plan.action.speed = std::clamp(plan.action.speed, lo, hi);
+  }
+  return plan;
+}
 
 EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed) {
   const World world(scenario, seed);
@@ -85,21 +154,7 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
     const Snapshot snap = world.snapshot();
     Rng rng(derive_seed(options.seed, "planner", static_cast<std::uint64_t>(k)));
 
-    PlanResult plan;
-    if (!snapshot_is_finite(snap)) {
-      st.warnings.push_back("non-finite value in the snapshot: planner skipped, robot stopped");
-      plan.action = {0.0, std::isfinite(snap.robot.heading) ? snap.robot.heading : 0.0};
-    } else {
-      const auto t0 = std::chrono::steady_clock::now();
-      plan = planner.plan(snap, rng);
-      st.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    if (!action_is_finite(plan.action)) {
-      st.warnings.push_back("planner returned a non-finite action: replaced by stop");
-      plan.action = {0.0, snap.robot.heading};
-    }
-    for (const auto& [name, value] : plan.stats.scalars)
-      if (!std::isfinite(value)) st.warnings.push_back("non-finite planner statistic '" + name + "'");
+    PlanResult plan = guarded_plan(planner, snap, rng, st.warnings, &st.planning_time);
 
     const WorldStepResult res = world.step(plan.action);
     st.action = {plan.action.speed, wrap_angle(plan.action.heading)};

@@ -3,6 +3,7 @@
 // reward -> termination, recorded step by step.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/params.hpp"
 #include "core/planner.hpp"
@@ -27,5 +28,14 @@ EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed);
 
 /// True when every value the planner returned is finite.
 bool action_is_finite(const Action& a);
+
+/// One planner call with the numerical guards of the episode loop, each a
+/// warning appended to `warnings`: a snapshot with a non-finite value skips the
+/// planner; a non-finite action, or non-finite statistics (dropped from the
+/// result, as JSON cannot hold them), become stop (speed 0, current heading);
+/// a speed outside the robot's limits is clamped. `planning_time` (s) gets the
+/// planner call's duration when not null.
+PlanResult guarded_plan(Planner& planner, const Snapshot& snapshot, Rng& rng,
+                        std::vector<std::string>& warnings, double* planning_time);
 
 }  // namespace vomcts

@@ -284,7 +284,9 @@ EpisodeRecord record_from_json(const json& j) {
 }
 
 void write_record(const EpisodeRecord& record, const std::string& path) {
-  write_file_atomically(path, to_json(record).dump(1) + "\n");
+  // Paths and names come from users: bytes that are not UTF-8 become U+FFFD
+  // rather than failing the whole record.
+  write_file_atomically(path, to_json(record).dump(1, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 EpisodeRecord read_record(const std::string& path) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -143,6 +144,13 @@ void read_obstacles(const YamlReader& r, const YAML::Node& list, Scenario& s, co
       }
       for (const auto& [id, track] : data->positions) {
         if (track.empty() || std::isnan(track.front().x())) continue;  // absent at step 0
+        // Centres may sit on the border (the reference clips them there), not beyond:
+        // a far-away row would teleport the body through the map.
+        for (std::size_t k = 0; k < track.size(); ++k)
+          if (!s.map.contains(track[k]))
+            r.fail(e["playback"], field + ".playback",
+                   detail::concat(resolved, ": obstacle ", id, " at step ", k, " is at (",
+                                  track[k].x(), ", ", track[k].y(), "), outside the map"));
         ObstacleSpec o;
         o.id = id;
         o.position = track.front();
@@ -339,11 +347,47 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
   return s;
 }
 
+/// Offset of the first byte that is not well-formed UTF-8 (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+std::size_t invalid_utf8_at(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  auto byte = [&s](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xbf) {
+    return k < n && byte(k) >= lo && byte(k) <= hi;
+  };
+  while (i < n) {
+    const unsigned c = byte(i);
+    std::size_t len = 0;
+    if (c < 0x80) len = 1;
+    else if (c >= 0xc2 && c <= 0xdf && cont(i + 1)) len = 2;
+    else if (c == 0xe0 && cont(i + 1, 0xa0) && cont(i + 2)) len = 3;
+    else if (((c >= 0xe1 && c <= 0xec) || c == 0xee || c == 0xef) && cont(i + 1) && cont(i + 2)) len = 3;
+    else if (c == 0xed && cont(i + 1, 0x80, 0x9f) && cont(i + 2)) len = 3;
+    else if (c == 0xf0 && cont(i + 1, 0x90) && cont(i + 2) && cont(i + 3)) len = 4;
+    else if (c >= 0xf1 && c <= 0xf3 && cont(i + 1) && cont(i + 2) && cont(i + 3)) len = 4;
+    else if (c == 0xf4 && cont(i + 1, 0x80, 0x8f) && cont(i + 2) && cont(i + 3)) len = 4;
+    if (len == 0) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                         const std::string& base_dir) {
   const YamlReader r(name_for_errors);
+  // Scenario text ends up in records (JSON), which must be UTF-8: say where it is not.
+  if (const std::size_t bad = invalid_utf8_at(yaml_text); bad != std::string::npos) {
+    const std::size_t newline = bad == 0 ? std::string::npos : yaml_text.rfind('\n', bad - 1);
+    const std::size_t column = newline == std::string::npos ? bad : bad - newline - 1;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(yaml_text[bad]));
+    throw Error(detail::concat(name_for_errors, ":",
+                               std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n') + 1,
+                               ":", column + 1, ": (encoding): not UTF-8 text (byte ", byte, ")"));
+  }
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -371,7 +415,10 @@ Scenario load_scenario(const std::string& path) {
 }
 
 std::shared_ptr<const PlaybackData> load_playback(const std::string& path) {
-  const std::string text = read_text_file(path);
+  return parse_playback(read_text_file(path), path);
+}
+
+std::shared_ptr<const PlaybackData> parse_playback(const std::string& text, const std::string& path) {
   auto data = std::make_shared<PlaybackData>();
   data->path = path;
   std::istringstream in(text);
@@ -401,12 +448,21 @@ std::shared_ptr<const PlaybackData> load_playback(const std::string& path) {
     data->steps = std::max(data->steps, static_cast<int>(*step) + 1);
   }
   VOMCTS_CHECK(!rows.empty(), path, ": no trajectory rows (expected step,id,x,y lines)");
-  const Vec2 absent(std::nan(""), std::nan(""));
+  // Only obstacles present at step 0 are replayed, each until the first step
+  // it is missing: later rows could never be used, and a dense track up to
+  // the last listed step would let a few lines ("9999999,7,1,1") cost
+  // gigabytes. So a track holds the rows from step 0 without a gap.
   for (const auto& [id, steps] : rows) {
+    if (steps.begin()->first != 0) continue;
     auto& track = data->positions[id];
-    track.assign(static_cast<std::size_t>(steps.rbegin()->first + 1), absent);
-    for (const auto& [step, p] : steps) track[static_cast<std::size_t>(step)] = p;
+    int expected = 0;
+    for (const auto& [step, p] : steps) {
+      if (step != expected++) break;
+      track.push_back(p);
+    }
   }
+  VOMCTS_CHECK(!data->positions.empty(), path,
+               ": no obstacle is listed at step 0 (only those are replayed)");
   return data;
 }
 

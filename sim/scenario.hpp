@@ -31,7 +31,8 @@ const char* to_string(BehaviourType t);
 /// Parsed trajectories of a playback CSV (step,id,x,y), shared by its obstacles.
 struct PlaybackData {
   std::string path;
-  /// positions[id][step]; a step past the end, or NaN, means removed.
+  /// positions[id][step] for the obstacles listed at step 0, up to the step
+  /// before the first one they are missing from; past the end means removed.
   std::map<int, std::vector<Vec2>> positions;
   int steps = 0;  ///< number of steps in the file
 };
@@ -141,6 +142,9 @@ std::vector<ObstacleSpec> resolve_obstacles(const Scenario& scenario, std::uint6
 
 /// Reads a playback CSV (step,id,x,y; '#' comment lines and a header allowed).
 std::shared_ptr<const PlaybackData> load_playback(const std::string& path);
+/// Same, from CSV text; `name_for_errors` stands in for the file name.
+std::shared_ptr<const PlaybackData> parse_playback(const std::string& csv_text,
+                                                   const std::string& name_for_errors);
 
 /// The resolved scenario as JSON, for record headers.
 nlohmann::json scenario_to_json(const Scenario& scenario, const std::vector<ObstacleSpec>& resolved);

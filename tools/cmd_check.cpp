@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "sim/scenario.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
 
 namespace vomcts::cli {
 
@@ -22,7 +23,7 @@ void add_check_command(CLI::App& app, Action& chosen) {
           std::cout << f << ": ok (" << obstacles.size() << " obstacles, "
                     << s.interior_walls.size() << " interior walls)\n";
         } catch (const Error& e) {
-          std::cerr << "vomcts: error: " << e.what() << "\n";
+          std::cerr << "vomcts: error: " << one_line(e.what()) << "\n";
           ++bad;
         }
       }

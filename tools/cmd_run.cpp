@@ -27,10 +27,11 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->add_option("--planner", args.planner, "planner name (see `vomcts planners`)");
   cmd->add_option("--set", args.sets, "planner parameter, name=value (repeatable)");
   cmd->add_option("--seed", args.seed, "episode seed (default: the scenario's)")
+      ->transform(decimal_in(0, kMaxSeed))
       ->each([](const std::string&) { args.seed_given = true; });
   cmd->add_option("--out", args.out, "write the episode record (JSON) here");
   cmd->add_option("--max-steps", args.max_steps, "override the scenario's step limit")
-      ->check(CLI::Range(1, 10000000));
+      ->transform(decimal_in(1, 10000000));
   cmd->callback([&chosen] {
     chosen = [] {
       const Scenario scenario = load_scenario(args.scenario);

@@ -141,12 +141,16 @@ int run_tests(const TestArgs& args) {
         }
         for (const Expectation& e : file->cases) cases.push_back({file, &e});
       } catch (const Error& err) {
-        std::cerr << "vomcts: error: " << err.what() << "\n";
+        std::cerr << "vomcts: error: " << one_line(err.what()) << "\n";
         ++failed;
       }
     }
   }
-  VOMCTS_CHECK(!cases.empty() || failed > 0, "no expectations (expect: blocks) found in the given paths");
+  if (cases.empty() && failed == 0) {
+    std::string paths;
+    for (const std::string& p : args.paths) paths += (paths.empty() ? "" : ", ") + p;
+    throw Error("no expectations (expect: blocks) found in " + paths);
+  }
 
   // Hash edits for --update, per file, for cases whose other expectations hold.
   std::map<std::string, std::vector<ScalarEdit>> edits;  // by path: a stable report order
@@ -154,7 +158,7 @@ int run_tests(const TestArgs& args) {
   run_all(cases, args.jobs, [&](std::size_t i, const CaseResult& r) {
     const Expectation& e = *cases[i].expectation;
     if (!r.error.empty()) {
-      std::cout << "FAIL " << e.label() << ": error: " << r.error << "\n";
+      std::cout << "FAIL " << e.label() << ": error: " << one_line(r.error) << "\n";
       ++failed;
       return;
     }
@@ -188,7 +192,7 @@ int run_tests(const TestArgs& args) {
         std::cout << "updated " << path << ":" << ed.mark.line + 1 << ": hash " << ed.old_text
                   << " -> " << ed.new_text << "\n";
     } catch (const Error& err) {
-      std::cerr << "vomcts: error: " << err.what() << "\n";
+      std::cerr << "vomcts: error: " << one_line(err.what()) << "\n";
       const auto n = static_cast<int>(file_edits.size());
       passed -= n;  // their pins were not written: they still fail
       failed += n;
@@ -204,7 +208,7 @@ void add_test_command(CLI::App& app, Action& chosen) {
   static TestArgs args;
   auto* cmd = app.add_subcommand("test", "Run the expect: cases of scenario files (regression tests)");
   cmd->add_option("paths", args.paths, "scenario files or folders (every *.yaml below)")->required();
-  cmd->add_option("--jobs,-j", args.jobs, "cases run in parallel")->check(CLI::Range(1, 256));
+  cmd->add_option("--jobs,-j", args.jobs, "cases run in parallel")->transform(decimal_in(1, 256));
   cmd->add_flag("--update", args.update,
                 "rewrite the pinned hash of each case whose other expectations hold");
   cmd->callback([&chosen] { chosen = [] { return run_tests(args); }; });

@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
 
 int main(int argc, char** argv) {
   using namespace vomcts::cli;
@@ -13,16 +14,24 @@ int main(int argc, char** argv) {
   for (Registrar add : {add_planners_command, add_check_command, add_run_command, add_test_command}) add(app, chosen);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other error (CLI11's own exit() adds a second).
+    std::cerr << "vomcts: error: " << one_line(e.what()) << " (see vomcts --help)\n";
+    return e.get_exit_code() != 0 ? e.get_exit_code() : 2;
   }
   try {
     return chosen ? chosen() : 2;
   } catch (const vomcts::Error& e) {
-    std::cerr << "vomcts: error: " << e.what() << "\n";
+    std::cerr << "vomcts: error: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "vomcts: error: " << e.what() << "\n";
+    std::cerr << "vomcts: error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 #include "planners/registry.hpp"
 
 namespace vomcts::cli {
@@ -37,6 +38,42 @@ PlannerChoice choose_planner(const Scenario& scenario, const std::string& reques
     }
   }
   return c;
+}
+
+CLI::Validator decimal_in(std::int64_t lo, std::int64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const auto v = parse_integer(text);
+        if (v && *v >= lo && *v <= hi && text.find_first_not_of("-0123456789") == std::string::npos) {
+          text = std::to_string(*v);  // "010" is ten, not CLI11's octal eight
+          return "";
+        }
+        return detail::concat("'", text, "' is not a decimal integer in [", lo, ", ", hi, "]");
+      },
+      detail::concat("INT in [", lo, ", ", hi, "]"));
+}
+
+std::string one_line(const std::string& text) {
+  constexpr std::size_t kMax = 2000;
+  std::string out;
+  for (const char ch : text) {
+    if (out.size() >= kMax) {
+      out += "... (cut)";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
 }
 
 std::string one_line_summary(const EpisodeRecord& r) {

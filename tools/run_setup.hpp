@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the commands that run episodes: choose the planner and its
 // parameters from (scenario defaults, --planner, --set), in that order.
+#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +26,19 @@ struct PlannerChoice {
 /// params apply only to the planner it names; `assignments` ("k=v") last.
 PlannerChoice choose_planner(const Scenario& scenario, const std::string& requested,
                              const std::vector<std::string>& assignments);
+
+/// Accepts only a plain decimal integer in [lo, hi]. Put it on every integer
+/// option: CLI11 2.1 itself reads "-5" into an unsigned option by wrapping,
+/// saturates on overflow and reads "010" as octal.
+CLI::Validator decimal_in(std::int64_t lo, std::int64_t hi);
+
+/// `text` made safe to print as one line: control characters (a newline in
+/// a quoted YAML value, bytes of a binary file) become \n, \r, \t or \xNN,
+/// and very long text is cut (an error quoting a megabyte of input).
+std::string one_line(const std::string& text);
+
+/// Largest seed, as in scenario files (episode.seed, expect.seed).
+inline constexpr std::int64_t kMaxSeed = std::int64_t{1} << 62;
 
 /// "success steps=93 return=-3.212 plan_mean=0.41ms plan_max=0.9ms hash=..."
 std::string one_line_summary(const EpisodeRecord& record);

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fuzzes the scenario loader and the playback CSV reader with libFuzzer for a
+# bounded time: `tools/fuzz.sh SECONDS` (total, split evenly between the two
+# targets). Builds an instrumented tree (clang, ASan + UBSan) in
+# ${VOMCTS_FUZZ_BUILD_DIR:-build-fuzz}, seeds the corpus from the shipped
+# scenarios, keeps the grown corpus there between runs, and writes crash
+# inputs to <build>/crashes/. Exit 1 when a target found something.
+# Runs niced on at most ${VOMCTS_JOBS:-2} build jobs and one fuzzing process.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS_TOTAL=${1:?usage: tools/fuzz.sh SECONDS}
+[[ "$SECONDS_TOTAL" =~ ^[0-9]+$ ]] && ((SECONDS_TOTAL >= 2)) || { echo "fuzz.sh: SECONDS must be an integer >= 2" >&2; exit 2; }
+BUILD=${VOMCTS_FUZZ_BUILD_DIR:-build-fuzz}
+JOBS=${VOMCTS_JOBS:-2}
+
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DVOMCTS_FUZZ=ON -DVOMCTS_BUILD_RENDER=OFF -DBUILD_TESTING=OFF >/dev/null
+nice cmake --build "$BUILD" -j"$JOBS" --target fuzz_scenario fuzz_playback >/dev/null
+
+# Seed corpora: every shipped scenario; every shipped CSV and the head of the
+# reference's obstacle files when the paper folder sits beside the project.
+mkdir -p "$BUILD/corpus/scenario" "$BUILD/corpus/playback" "$BUILD/seed/scenario" "$BUILD/seed/playback" "$BUILD/crashes"
+find scenarios fuzz/regressions -name "*.yaml" -exec cp {} "$BUILD/seed/scenario/" \;
+find scenarios fuzz/regressions -name "*.csv" -exec cp {} "$BUILD/seed/playback/" \;
+for f in ../shared/paper/obstacles/obs_0[0-2].csv; do
+  [ -f "$f" ] && head -n 200 "$f" > "$BUILD/seed/playback/head_$(basename "$f")"
+done
+
+status=0
+per_target=$((SECONDS_TOTAL / 2))
+for target in scenario playback; do
+  log="$BUILD/fuzz_$target.log"
+  before=$(ls "$BUILD/crashes" | wc -l)
+  dict=()
+  [ "$target" = scenario ] && dict=(-dict=fuzz/scenario.dict)
+  set +e
+  nice "$BUILD/fuzz/fuzz_$target" "$BUILD/corpus/$target" "$BUILD/seed/$target" "${dict[@]}" \
+    -max_total_time="$per_target" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+    -artifact_prefix="$BUILD/crashes/$target-" -print_final_stats=1 >"$log" 2>&1
+  rc=$?
+  set -e
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  found=$(($(ls "$BUILD/crashes" | wc -l) - before))
+  echo "fuzz: $target: ${execs:-0} executions in ${per_target} s, exit $rc, $found new crash inputs (log: $log)"
+  if ((rc != 0 || found > 0)); then
+    status=1
+    grep -m3 -E 'ERROR|SUMMARY|invariant|==[0-9]+==' "$log" | sed 's/^/  /' || true
+  fi
+done
+exit $status
