@@ -348,8 +348,11 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
 }
 
 /// Offset of the first byte that is not well-formed UTF-8 (RFC 3629: no
-/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
-std::size_t invalid_utf8_at(const std::string& s) {
+/// overlong forms, no surrogates, nothing above U+10FFFF) or is a control
+/// character YAML does not allow (all of C0 but tab, LF and CR, and DEL), or
+/// npos. yaml-cpp itself is lenient there, and turns a NUL into a lone 0xA0
+/// byte that no JSON writer accepts.
+std::size_t invalid_text_at(const std::string& s) {
   std::size_t i = 0;
   const std::size_t n = s.size();
   auto byte = [&s](std::size_t k) { return static_cast<unsigned char>(s[k]); };
@@ -359,7 +362,7 @@ std::size_t invalid_utf8_at(const std::string& s) {
   while (i < n) {
     const unsigned c = byte(i);
     std::size_t len = 0;
-    if (c < 0x80) len = 1;
+    if (c < 0x80) len = (c >= 0x20 && c != 0x7f) || c == '\t' || c == '\n' || c == '\r' ? 1 : 0;
     else if (c >= 0xc2 && c <= 0xdf && cont(i + 1)) len = 2;
     else if (c == 0xe0 && cont(i + 1, 0xa0) && cont(i + 2)) len = 3;
     else if (((c >= 0xe1 && c <= 0xec) || c == 0xee || c == 0xef) && cont(i + 1) && cont(i + 2)) len = 3;
@@ -379,14 +382,17 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name_fo
                         const std::string& base_dir) {
   const YamlReader r(name_for_errors);
   // Scenario text ends up in records (JSON), which must be UTF-8: say where it is not.
-  if (const std::size_t bad = invalid_utf8_at(yaml_text); bad != std::string::npos) {
+  if (const std::size_t bad = invalid_text_at(yaml_text); bad != std::string::npos) {
     const std::size_t newline = bad == 0 ? std::string::npos : yaml_text.rfind('\n', bad - 1);
     const std::size_t column = newline == std::string::npos ? bad : bad - newline - 1;
+    const auto c = static_cast<unsigned char>(yaml_text[bad]);
     char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(yaml_text[bad]));
+    std::snprintf(byte, sizeof byte, "0x%02X", c);
     throw Error(detail::concat(name_for_errors, ":",
                                std::count(yaml_text.begin(), yaml_text.begin() + static_cast<long>(bad), '\n') + 1,
-                               ":", column + 1, ": (encoding): not UTF-8 text (byte ", byte, ")"));
+                               ":", column + 1, ": (encoding): ",
+                               c < 0x80 ? "control character " : "not UTF-8 text (byte ", byte,
+                               c < 0x80 ? " is not allowed in YAML" : ")"));
   }
   YAML::Node root;
   try {

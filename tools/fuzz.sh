@@ -33,15 +33,19 @@ for target in scenario playback; do
   before=$(ls "$BUILD/crashes" | wc -l)
   dict=()
   [ "$target" = scenario ] && dict=(-dict=fuzz/scenario.dict)
+  start=$(date +%s)
   set +e
   nice "$BUILD/fuzz/fuzz_$target" "$BUILD/corpus/$target" "$BUILD/seed/$target" "${dict[@]}" \
     -max_total_time="$per_target" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
     -artifact_prefix="$BUILD/crashes/$target-" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   set -e
+  elapsed=$(($(date +%s) - start))
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   found=$(($(ls "$BUILD/crashes" | wc -l) - before))
-  echo "fuzz: $target: ${execs:-0} executions in ${per_target} s, exit $rc, $found new crash inputs (log: $log)"
+  line="fuzz: $target: ${execs:-0} executions in ${elapsed} s, exit $rc, $found new crash inputs (log: $log)"
+  echo "$line"
+  echo "$(date -u +%FT%TZ) $line" >> "$BUILD/fuzz_history.txt"  # totals over runs
   if ((rc != 0 || found > 0)); then
     status=1
     grep -m3 -E 'ERROR|SUMMARY|invariant|==[0-9]+==' "$log" | sed 's/^/  /' || true

@@ -23,6 +23,7 @@ struct Finding {
 // What each did before its fix: docs/hardening.md.
 const Finding kScenarioFindings[] = {
     {"scenario_invalid_utf8.yaml", "fuzz.yaml:1:7: (encoding): not UTF-8 text (byte 0xB2)"},
+    {"scenario_nul_byte.yaml", "fuzz.yaml:1:7: (encoding): control character 0x00 is not allowed in YAML"},
 };
 
 class ScenarioFinding : public testing::TestWithParam<Finding> {};
