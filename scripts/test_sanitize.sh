@@ -2,8 +2,9 @@
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 # (VOMCTS_SANITIZE=ON), in a tree of its own (${VOMCTS_ASAN_BUILD_DIR:-build-asan}).
 # Any sanitizer report fails the test that triggered it (UBSan does not
-# recover; ASan aborts). Tests labelled `slow` (behaviour gates over many
-# seeds, 5-20x slower under ASan) are left out; they run in the normal build.
+# recover; ASan aborts). Left out, by name (VOMCTS_ASAN_EXCLUDE, a ctest -E
+# regex): the slowest behaviour gate, 300 VO-planner episodes that take
+# ~25 s normally and ~110 s here; it runs in the normal build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${VOMCTS_ASAN_BUILD_DIR:-build-asan}
@@ -13,4 +14,5 @@ nice cmake --build "$BUILD_DIR" -j"$JOBS"
 cd "$BUILD_DIR"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-nice ctest --output-on-failure -j"$JOBS" --timeout 900 -LE slow
+EXCLUDE=${VOMCTS_ASAN_EXCLUDE:-'^Behaviour\.StaticObstaclesVoPlannersNeverCollide$'}
+nice ctest --output-on-failure -j"$JOBS" --timeout 900 -E "$EXCLUDE"
