@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "core/params.hpp"
 #include "core/rng.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/expectation.hpp"
 #include "sim/yaml_reader.hpp"
 
 namespace vomcts {
@@ -142,6 +144,13 @@ void read_obstacles(const YamlReader& r, const YAML::Node& list, Scenario& s, co
       }
       for (const auto& [id, track] : data->positions) {
         if (track.empty() || std::isnan(track.front().x())) continue;  // absent at step 0
+        // Centres may sit on the border (the reference clips them there), not beyond:
+        // a far-away row would teleport the body through the map.
+        for (std::size_t k = 0; k < track.size(); ++k)
+          if (!s.map.contains(track[k]))
+            r.fail(e["playback"], field + ".playback",
+                   detail::concat(resolved, ": obstacle ", id, " at step ", k, " is at (",
+                                  track[k].x(), ", ", track[k].y(), "), outside the map"));
         ObstacleSpec o;
         o.id = id;
         o.position = track.front();
@@ -294,7 +303,10 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
             r.text(kv.second, "planner.params." + kv.first.Scalar());
     }
   }
-  if (const YAML::Node x = root["expect"]; x.IsDefined()) s.expect = yaml_to_json(x);
+  if (const YAML::Node x = root["expect"]; x.IsDefined()) {
+    read_expectations(r, x, s.episode.seed);  // validated here so `vomcts check` reports it
+    s.expect = yaml_to_json(x);
+  }
 
   // Box2D moves a body at most b2_maxTranslation (2 m) per Step.
   double fastest = std::max(s.robot.max_speed, -s.robot.min_speed);
@@ -324,6 +336,7 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& name_for
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                         const std::string& base_dir) {
+  // Scenario text ends up in records (JSON), which must be UTF-8: load_yaml says where it is not.
   return parse_scenario_node(load_yaml(yaml_text, name_for_errors), name_for_errors, base_dir);
 }
 
@@ -334,7 +347,10 @@ Scenario load_scenario(const std::string& path) {
 }
 
 std::shared_ptr<const PlaybackData> load_playback(const std::string& path) {
-  const std::string text = read_text_file(path);
+  return parse_playback(read_text_file(path), path);
+}
+
+std::shared_ptr<const PlaybackData> parse_playback(const std::string& text, const std::string& path) {
   auto data = std::make_shared<PlaybackData>();
   data->path = path;
   std::istringstream in(text);
@@ -364,12 +380,21 @@ std::shared_ptr<const PlaybackData> load_playback(const std::string& path) {
     data->steps = std::max(data->steps, static_cast<int>(*step) + 1);
   }
   VOMCTS_CHECK(!rows.empty(), path, ": no trajectory rows (expected step,id,x,y lines)");
-  const Vec2 absent(std::nan(""), std::nan(""));
+  // Only obstacles present at step 0 are replayed, each until the first step
+  // it is missing: later rows could never be used, and a dense track up to
+  // the last listed step would let a few lines ("9999999,7,1,1") cost
+  // gigabytes. So a track holds the rows from step 0 without a gap.
   for (const auto& [id, steps] : rows) {
+    if (steps.begin()->first != 0) continue;
     auto& track = data->positions[id];
-    track.assign(static_cast<std::size_t>(steps.rbegin()->first + 1), absent);
-    for (const auto& [step, p] : steps) track[static_cast<std::size_t>(step)] = p;
+    int expected = 0;
+    for (const auto& [step, p] : steps) {
+      if (step != expected++) break;
+      track.push_back(p);
+    }
   }
+  VOMCTS_CHECK(!data->positions.empty(), path,
+               ": no obstacle is listed at step 0 (only those are replayed)");
   return data;
 }
 

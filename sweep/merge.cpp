@@ -12,6 +12,7 @@ namespace vomcts {
 MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string& out) {
   namespace fs = std::filesystem;
   VOMCTS_CHECK(!inputs.empty(), "merge: no input folders");
+  for (const std::string& in : inputs) require_sweep_folder(in);  // before writing anything
   fs::create_directories(out);
   const fs::path out_dir = fs::absolute(out).lexically_normal();
   // Holding OUT's row file open locks it against a sweep writing there now.
@@ -51,7 +52,6 @@ MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string&
     const fs::path dir = fs::absolute(in).lexically_normal();
     if (dir == out_dir) continue;  // already taken
     const fs::path rows_path = dir / kEpisodesFile;
-    VOMCTS_CHECK(fs::is_regular_file(rows_path), rows_path.string(), ": not found");
     const RowsFile f = read_rows(rows_path.string());
     if (f.torn_tail) ++stats.torn_tails;
     if (fs::exists(dir / kSweepInfoFile)) {

@@ -65,6 +65,10 @@ class RowAppender {
   RowsFile existing_;
 };
 
+/// Checks that `dir` is a sweep output folder (a folder holding
+/// episodes.jsonl); throws vomcts::Error naming it otherwise.
+void require_sweep_folder(const std::string& dir);
+
 /// Rows sorted by key, each with the fields that vary between identical runs
 /// (timings, version, record path) removed: what "the same results" means.
 std::vector<nlohmann::json> comparable_rows(std::vector<nlohmann::json> rows);

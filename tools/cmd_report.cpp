@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "sim/atomic_file.hpp"
+#include "sweep/results.hpp"
 #include "sweep/figures.hpp"
 #include "sweep/summary.hpp"
 #include "tools/commands.hpp"
@@ -42,6 +43,7 @@ void add_report_command(CLI::App& app, Action& chosen) {
   cmd->callback([&chosen] {
     chosen = [] {
       namespace fs = std::filesystem;
+      require_sweep_folder(dir);
       if (!no_figures) require_gnuplot();  // before writing anything
       const SweepInfo info = read_sweep_info(dir);
       const auto rows = read_rows_for_report(dir);
