@@ -5,10 +5,14 @@
 // small and templates nothing heavy.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/geometry.hpp"
@@ -135,5 +139,100 @@ class YamlReader {
   }
   std::string file_;
 };
+
+/// Offset of the first byte that is not well-formed UTF-8 (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF) or is a control
+/// character YAML does not allow (all of C0 but tab, LF and CR, and DEL), or
+/// npos. yaml-cpp itself is lenient there, and turns a NUL into a lone 0xA0
+/// byte that no JSON writer accepts.
+inline std::size_t invalid_text_at(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  auto byte = [&s](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xbf) {
+    return k < n && byte(k) >= lo && byte(k) <= hi;
+  };
+  while (i < n) {
+    const unsigned c = byte(i);
+    std::size_t len = 0;
+    if (c < 0x80) len = (c >= 0x20 && c != 0x7f) || c == '\t' || c == '\n' || c == '\r' ? 1 : 0;
+    else if (c >= 0xc2 && c <= 0xdf && cont(i + 1)) len = 2;
+    else if (c == 0xe0 && cont(i + 1, 0xa0) && cont(i + 2)) len = 3;
+    else if (((c >= 0xe1 && c <= 0xec) || c == 0xee || c == 0xef) && cont(i + 1) && cont(i + 2)) len = 3;
+    else if (c == 0xed && cont(i + 1, 0x80, 0x9f) && cont(i + 2)) len = 3;
+    else if (c == 0xf0 && cont(i + 1, 0x90) && cont(i + 2) && cont(i + 3)) len = 4;
+    else if (c >= 0xf1 && c <= 0xf3 && cont(i + 1) && cont(i + 2) && cont(i + 3)) len = 4;
+    else if (c == 0xf4 && cont(i + 1, 0x80, 0x8f) && cont(i + 2) && cont(i + 3)) len = 4;
+    if (len == 0) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+/// Parses YAML text; a syntax error becomes "name:line:col: (syntax): what",
+/// text that is not UTF-8 or holds a forbidden control character
+/// "name:line:col: (encoding): what" (YAML text ends up in JSON records).
+inline YAML::Node load_yaml(const std::string& text, const std::string& name_for_errors) {
+  if (const std::size_t bad = invalid_text_at(text); bad != std::string::npos) {
+    const std::size_t newline = bad == 0 ? std::string::npos : text.rfind('\n', bad - 1);
+    const std::size_t column = newline == std::string::npos ? bad : bad - newline - 1;
+    const auto c = static_cast<unsigned char>(text[bad]);
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", c);
+    throw Error(detail::concat(name_for_errors, ":",
+                               std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n') + 1,
+                               ":", column + 1, ": (encoding): ",
+                               c < 0x80 ? "control character " : "not UTF-8 text (byte ", byte,
+                               c < 0x80 ? " is not allowed in YAML" : ")"));
+  }
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream out;
+    out << name_for_errors << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+        << ": (syntax): " << e.msg;
+    throw Error(out.str());
+  }
+}
+
+/// Runs `parse()`, turning a yaml-cpp exception (e.g. a failed conversion)
+/// into vomcts::Error "name:line:col: what".
+template <class F>
+auto with_yaml_errors(const std::string& name_for_errors, F&& parse) {
+  try {
+    return parse();
+  } catch (const YAML::Exception& e) {
+    std::ostringstream out;
+    out << name_for_errors << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << e.msg;
+    throw Error(out.str());
+  }
+}
+
+/// A YAML tree as JSON; unquoted scalars become integers, reals or booleans
+/// when they read as one.
+inline nlohmann::json yaml_to_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : n) j[kv.first.Scalar()] = yaml_to_json(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& v : n) j.push_back(yaml_to_json(v));
+    return j;
+  }
+  if (n.IsScalar()) {
+    long i = 0;
+    double d = 0;
+    bool b = false;
+    if (n.Tag() != "!" ) {  // unquoted scalars get typed
+      if (YAML::convert<long>::decode(n, i)) return i;
+      if (YAML::convert<double>::decode(n, d)) return d;
+      if (YAML::convert<bool>::decode(n, b)) return b;
+    }
+    return n.Scalar();
+  }
+  return nullptr;
+}
 
 }  // namespace vomcts

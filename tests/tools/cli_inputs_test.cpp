@@ -88,6 +88,7 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
       {"replay", " --gif " + (out_dir / "x.gif").string()},
       {"render", " --png " + (out_dir / "x.png").string()},
       {"sweep", " --out " + (out_dir / "sweep").string()},
+      {"merge", " --out " + (out_dir / "merged").string()},
   };
   for (const std::string& cmd : commands) {
     for (const auto& [path, phrase] : bad.cases) {
@@ -96,11 +97,12 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
       EXPECT_TRUE(std::filesystem::is_empty(out_dir.path())) << cmd << " " << path << " wrote output";
       // A command that takes no file says so (also one line); the others name the problem.
       const bool takes_file = r.err.find("not expected") == std::string::npos;
-      // replay reads JSON records: YAML-level phrases do not apply, the path must.
-      const bool generic = phrase == "no such file" || phrase.find("not a regular file") != std::string::npos;
-      const std::string expected = !takes_file ? "not expected"
-                                   : (cmd == "replay" && !generic) ? path
-                                                                   : phrase;
+      // Commands that read no scenario (records, sweep specs, sweep folders):
+      // scenario-level phrases do not apply; their one line must name the path.
+      static const std::set<std::string> reads_no_scenario = {"replay", "sweep", "report", "merge"};
+      const std::string expected = !takes_file                       ? "not expected"
+                                   : reads_no_scenario.count(cmd) != 0 ? path
+                                                                      : phrase;
       expect_one_line_error(r, cmd + " " + path, expected);
     }
   }
