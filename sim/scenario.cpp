@@ -336,7 +336,6 @@ Scenario parse_scenario_node(const YAML::Node& root, const std::string& name_for
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                         const std::string& base_dir) {
-  // Scenario text ends up in records (JSON), which must be UTF-8: load_yaml says where it is not.
   return parse_scenario_node(load_yaml(yaml_text, name_for_errors), name_for_errors, base_dir);
 }
 

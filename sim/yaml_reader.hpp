@@ -169,10 +169,9 @@ inline std::size_t invalid_text_at(const std::string& s) {
   return std::string::npos;
 }
 
-/// Parses YAML text. Text that is not UTF-8 or holds a control character is
-/// refused first ("name:line:col: (encoding): ..."; what vomcts reads ends up
-/// in JSON, which must be UTF-8); a syntax error becomes
-/// "name:line:col: (syntax): what".
+/// Parses YAML text; a syntax error becomes "name:line:col: (syntax): what",
+/// text that is not UTF-8 or holds a forbidden control character
+/// "name:line:col: (encoding): what" (YAML text ends up in JSON records).
 inline YAML::Node load_yaml(const std::string& text, const std::string& name_for_errors) {
   if (const std::size_t bad = invalid_text_at(text); bad != std::string::npos) {
     const std::size_t newline = bad == 0 ? std::string::npos : text.rfind('\n', bad - 1);

@@ -12,7 +12,10 @@ namespace vomcts {
 MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string& out) {
   namespace fs = std::filesystem;
   VOMCTS_CHECK(!inputs.empty(), "merge: no input folders");
-  for (const std::string& in : inputs) require_sweep_folder(in);  // before writing anything
+  // Check every input before creating anything, so a bad call leaves no folder behind.
+  for (const std::string& in : inputs)
+    VOMCTS_CHECK(fs::is_directory(in) && fs::is_regular_file(fs::path(in) / kEpisodesFile), in,
+                 ": not a sweep folder (no ", kEpisodesFile, " in it)");
   fs::create_directories(out);
   const fs::path out_dir = fs::absolute(out).lexically_normal();
   // Holding OUT's row file open locks it against a sweep writing there now.
@@ -52,6 +55,7 @@ MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string&
     const fs::path dir = fs::absolute(in).lexically_normal();
     if (dir == out_dir) continue;  // already taken
     const fs::path rows_path = dir / kEpisodesFile;
+    VOMCTS_CHECK(fs::is_regular_file(rows_path), rows_path.string(), ": not found");
     const RowsFile f = read_rows(rows_path.string());
     if (f.torn_tail) ++stats.torn_tails;
     if (fs::exists(dir / kSweepInfoFile)) {

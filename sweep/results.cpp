@@ -146,17 +146,6 @@ void RowAppender::append_torn_and_exit(const nlohmann::json& row) {
   std::_Exit(137);
 }
 
-void require_sweep_folder(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto st = fs::status(dir, ec);
-  VOMCTS_CHECK(fs::exists(st), dir, ": no such file or folder");
-  VOMCTS_CHECK(fs::is_directory(st), dir,
-               ": not a folder (expected a sweep output folder, made by `vomcts sweep SPEC --out DIR`)");
-  VOMCTS_CHECK(fs::is_regular_file(fs::path(dir) / kEpisodesFile), dir, "/", kEpisodesFile,
-               ": not found (run `vomcts sweep SPEC --out ", dir, "` first)");
-}
-
 std::vector<nlohmann::json> comparable_rows(std::vector<nlohmann::json> rows) {
   for (nlohmann::json& r : rows)
     for (const char* f : {"mean_planning_time", "max_planning_time", "planning_ns", "version", "record"})

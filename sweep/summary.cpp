@@ -86,8 +86,9 @@ SweepInfo read_sweep_info(const std::string& dir) {
 }
 
 std::vector<json> read_rows_for_report(const std::string& dir) {
-  require_sweep_folder(dir);
   const std::string path = (fs::path(dir) / kEpisodesFile).string();
+  VOMCTS_CHECK(fs::is_regular_file(path), path, ": not found (run `vomcts sweep SPEC --out ", dir,
+               "` first)");
   RowsFile f = read_rows(path);
   if (f.torn_tail)
     std::cerr << "vomcts: note: " << path

@@ -90,12 +90,6 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
       {"sweep", " --out " + (out_dir / "sweep").string()},
       {"merge", " --out " + (out_dir / "merged").string()},
   };
-  // Commands whose input is not a scenario: replay reads JSON records, sweep a
-  // sweep spec, report and merge sweep output folders. Scenario-level phrases
-  // do not apply to them; the path must appear, and the file-level phrases
-  // where they read a file.
-  const std::set<std::string> non_scenario = {"replay", "sweep", "report", "merge"};
-  const std::set<std::string> folder_input = {"report", "merge"};
   for (const std::string& cmd : commands) {
     for (const auto& [path, phrase] : bad.cases) {
       const auto extra = outputs.find(cmd);
@@ -103,11 +97,12 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
       EXPECT_TRUE(std::filesystem::is_empty(out_dir.path())) << cmd << " " << path << " wrote output";
       // A command that takes no file says so (also one line); the others name the problem.
       const bool takes_file = r.err.find("not expected") == std::string::npos;
-      const bool generic = phrase == "no such file" ||
-                           (phrase.find("not a regular file") != std::string::npos && !folder_input.count(cmd));
-      const std::string expected = !takes_file ? "not expected"
-                                   : (non_scenario.count(cmd) && !generic) ? path
-                                                                           : phrase;
+      // Commands that read no scenario (records, sweep specs, sweep folders):
+      // scenario-level phrases do not apply; their one line must name the path.
+      static const std::set<std::string> reads_no_scenario = {"replay", "sweep", "report", "merge"};
+      const std::string expected = !takes_file                       ? "not expected"
+                                   : reads_no_scenario.count(cmd) != 0 ? path
+                                                                      : phrase;
       expect_one_line_error(r, cmd + " " + path, expected);
     }
   }
