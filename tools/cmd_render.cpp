@@ -1,0 +1,35 @@
+// `vomcts render SCENARIO --png out.png [--seed N] [--overlay ...]`: draws a
+// scenario's initial state, for authoring scenarios (where is everything?).
+#include "sim/episode.hpp"
+#include "sim/scenario.hpp"
+#include "tools/commands.hpp"
+#include "tools/render_flags.hpp"
+
+namespace vomcts::cli {
+
+void add_render_command(CLI::App& app, Action& chosen) {
+  auto* cmd = app.add_subcommand("render", "Draw a scenario's initial state as a PNG");
+  struct Args {
+    std::string scenario;
+    std::string png;
+    std::uint64_t seed = 0;
+    bool seed_given = false;
+    RenderFlags render;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->add_option("--png", args->png, "write the picture here")->required()->type_name("PATH");
+  cmd->add_option("--seed", args->seed, "episode seed, which places the obstacles (default: the scenario's)")
+      ->each([args](const std::string&) { args->seed_given = true; });
+  add_render_flags(*cmd, args->render, /*outputs=*/false);
+  cmd->callback([&chosen, args] {
+    chosen = [args] {
+      const Scenario scenario = load_scenario(args->scenario);
+      const std::uint64_t seed = args->seed_given ? args->seed : scenario.episode.seed;
+      write_render_png(initial_record(scenario, seed), args->render, args->png);
+      return 0;
+    };
+  });
+}
+
+}  // namespace vomcts::cli
