@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VOMCTS_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
-foreach(name scenario playback)
+foreach(name scenario playback record)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE sim vomcts_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

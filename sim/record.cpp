@@ -1,5 +1,6 @@
 #include "sim/record.hpp"
 
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,18 @@ namespace {
 
 json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
+/// An int field, strictly: nlohmann's get<int>() casts 1e300 or 2^63
+/// silently (undefined or wrapped); a record's integers are small.
+int int_of(const json& j, const char* field) {
+  const bool fits =
+      j.is_number_unsigned() ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+      : j.is_number_integer() ? j.get<std::int64_t>() >= INT_MIN && j.get<std::int64_t>() <= INT_MAX
+                              : false;
+  VOMCTS_CHECK(fits, "record: ", field, ": expected an integer in [", INT_MIN, ", ", INT_MAX, "], got ",
+               j.dump());
+  return static_cast<int>(j.get<std::int64_t>());
+}
+
 Vec2 read_vec(const json& j, const char* field) {
   VOMCTS_CHECK(j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number(), "record: ",
                field, ": expected [x, y]");
@@ -85,11 +98,11 @@ json contact_json(const ContactEvent& c) {
 
 ContactEvent contact_from(const json& j) {
   ContactEvent c;
-  c.step = j.at("step").get<int>();
-  c.substep = j.at("substep").get<int>();
+  c.step = int_of(j.at("step"), "step");
+  c.substep = int_of(j.at("substep"), "substep");
   c.time = j.at("time").get<double>();
   c.kind = j.at("body").get<std::string>() == "wall" ? BodyKind::wall : BodyKind::obstacle;
-  c.body_id = j.at("body_id").get<int>();
+  c.body_id = int_of(j.at("body_id"), "body_id");
   c.border_wall = j.at("border_wall").get<bool>();
   c.point = read_vec(j.at("point"), "contact.point");
   c.normal = read_vec(j.at("normal"), "contact.normal");
@@ -111,7 +124,7 @@ json obstacles_json(const std::vector<ObstacleState>& obs) {
 std::vector<ObstacleState> obstacles_from(const json& j) {
   std::vector<ObstacleState> out;
   for (const json& o : j)
-    out.push_back({o.at("id").get<int>(), read_vec(o.at("p"), "obstacle.p"),
+    out.push_back({int_of(o.at("id"), "id"), read_vec(o.at("p"), "obstacle.p"),
                    o.at("r").get<double>(), o.at("vmax").get<double>()});
   return out;
 }
@@ -163,7 +176,7 @@ PlanStats stats_from(const json& j) {
   if (j.contains("root_actions"))
     for (const json& a : j.at("root_actions"))
       s.root_actions.push_back({{a.at(0).get<double>(), a.at(1).get<double>()},
-                                a.at(2).get<double>(), a.at(3).get<int>()});
+                                a.at(2).get<double>(), int_of(a.at(3), "root_actions[3] (visits)")});
   return s;
 }
 
@@ -229,6 +242,7 @@ EpisodeRecord record_from_json(const json& j) {
     r.version = h.at("version").get<std::string>();
     r.scenario_file = h.at("scenario_file").get<std::string>();
     r.scenario = h.at("scenario");
+    VOMCTS_CHECK(h.at("seed").is_number_unsigned(), "record: header.seed: expected a non-negative integer");
     r.seed = h.at("seed").get<std::uint64_t>();
     r.planner = h.at("planner").at("name").get<std::string>();
     r.planner_params = h.at("planner").at("params").get<std::map<std::string, std::string>>();
@@ -236,17 +250,17 @@ EpisodeRecord record_from_json(const json& j) {
     r.world.map = {read_vec(w.at("map").at(0), "map"), read_vec(w.at("map").at(1), "map")};
     for (const json& s : w.at("walls"))
       r.world.walls.push_back({read_vec(s.at(0), "wall"), read_vec(s.at(1), "wall")});
-    r.world.border_wall_count = w.at("border_wall_count").get<int>();
+    r.world.border_wall_count = int_of(w.at("border_wall_count"), "border_wall_count");
     r.world.goal = read_vec(w.at("goal"), "goal");
     r.world.goal_tolerance = w.at("goal_tolerance").get<double>();
     r.world.robot_radius = w.at("robot_radius").get<double>();
     r.world.dt = w.at("dt").get<double>();
-    r.world.substeps = w.at("substeps").get<int>();
+    r.world.substeps = int_of(w.at("substeps"), "substeps");
     r.initial_robot = robot_from(h.at("initial").at("robot"));
     r.initial_obstacles = obstacles_from(h.at("initial").at("obstacles"));
     for (const json& s : j.at("steps")) {
       StepRecord st;
-      st.step = s.at("step").get<int>();
+      st.step = int_of(s.at("step"), "step");
       st.time = s.at("time").get<double>();
       st.action = {s.at("action").at("speed").get<double>(),
                    s.at("action").at("heading").get<double>()};
@@ -263,19 +277,23 @@ EpisodeRecord record_from_json(const json& j) {
     const auto outcome = outcome_from_string(m.at("outcome").get<std::string>());
     VOMCTS_CHECK(outcome, "record: summary.outcome: unknown value");
     r.summary.outcome = *outcome;
-    r.summary.steps = m.at("steps").get<int>();
+    r.summary.steps = int_of(m.at("steps"), "steps");
     r.summary.discounted_return = m.at("discounted_return").get<double>();
     r.summary.undiscounted_return = m.at("undiscounted_return").get<double>();
     r.summary.collided_while_moving = m.at("collided_while_moving").get<bool>();
     r.summary.any_collision = m.at("any_collision").get<bool>();
-    r.summary.contacts = m.at("contacts").get<int>();
-    r.summary.contacts_missed_by_step_end = m.at("contacts_missed_by_step_end").get<int>();
+    r.summary.contacts = int_of(m.at("contacts"), "contacts");
+    r.summary.contacts_missed_by_step_end =
+        int_of(m.at("contacts_missed_by_step_end"), "contacts_missed_by_step_end");
     r.summary.path_length = m.at("path_length").get<double>();
     r.summary.min_clearance = m.at("min_clearance").get<double>();
     r.summary.mean_planning_time = m.at("mean_planning_time").get<double>();
     r.summary.max_planning_time = m.at("max_planning_time").get<double>();
-    r.summary.warnings = m.at("warnings").get<int>();
-    r.summary.hash = std::stoull(m.at("hash").get<std::string>(), nullptr, 16);
+    r.summary.warnings = int_of(m.at("warnings"), "warnings");
+    const std::string hash = m.at("hash").get<std::string>();
+    VOMCTS_CHECK(hash.size() == 16 && hash.find_first_not_of("0123456789abcdef") == std::string::npos,
+                 "record: summary.hash: expected 16 lower-case hex digits");
+    r.summary.hash = std::stoull(hash, nullptr, 16);
     if (!m.at("collision").is_null()) r.summary.collision = contact_from(m.at("collision"));
     return r;
   } catch (const json::exception& e) {
@@ -294,7 +312,7 @@ EpisodeRecord read_record(const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // also out_of_range.406: a number like 1e400
     throw Error(detail::concat(path, ": not JSON: ", e.what()));
   }
   try {

@@ -3,6 +3,7 @@
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
 #include "tools/render_flags.hpp"
 
 namespace vomcts::cli {
@@ -20,6 +21,7 @@ void add_render_command(CLI::App& app, Action& chosen) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--png", args->png, "write the picture here")->required()->type_name("PATH");
   cmd->add_option("--seed", args->seed, "episode seed, which places the obstacles (default: the scenario's)")
+      ->transform(decimal_in(0, kMaxSeed))
       ->each([args](const std::string&) { args->seed_given = true; });
   add_render_flags(*cmd, args->render, /*outputs=*/false);
   cmd->callback([&chosen, args] {

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario loader and the playback CSV reader with libFuzzer for a
-# bounded time: `tools/fuzz.sh SECONDS` (total, split evenly between the two
-# targets). Builds an instrumented tree (clang, ASan + UBSan) in
-# ${VOMCTS_FUZZ_BUILD_DIR:-build-fuzz}, seeds the corpus from the shipped
-# scenarios, keeps the grown corpus there between runs, and writes crash
-# inputs to <build>/crashes/. Exit 1 when a target found something.
-# Runs niced on at most ${VOMCTS_JOBS:-2} build jobs and one fuzzing process.
+# Fuzzes the scenario loader, the playback CSV reader and the episode record
+# reader with libFuzzer for a bounded time: `tools/fuzz.sh SECONDS` (total,
+# split evenly between the targets; FUZZ_TARGETS="scenario playback" runs
+# fewer). Builds an instrumented tree (clang, ASan + UBSan) in
+# ${VOMCTS_FUZZ_BUILD_DIR:-build-fuzz}, seeds the corpora from the shipped
+# scenarios, CSVs and fuzz/seeds, keeps the grown corpus there between runs,
+# and writes crash inputs to <build>/crashes/. Exit 1 when a target found
+# something. Runs niced on at most ${VOMCTS_JOBS:-2} build jobs and one
+# fuzzing process.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_TOTAL=${1:?usage: tools/fuzz.sh SECONDS}
@@ -15,20 +17,23 @@ JOBS=${VOMCTS_JOBS:-2}
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DVOMCTS_FUZZ=ON -DVOMCTS_BUILD_RENDER=OFF -DBUILD_TESTING=OFF >/dev/null
-nice cmake --build "$BUILD" -j"$JOBS" --target fuzz_scenario fuzz_playback >/dev/null
+nice cmake --build "$BUILD" -j"$JOBS" --target fuzz_scenario fuzz_playback fuzz_record >/dev/null
 
 # Seed corpora: every shipped scenario; every shipped CSV and the head of the
 # reference's obstacle files when the paper folder sits beside the project.
-mkdir -p "$BUILD/corpus/scenario" "$BUILD/corpus/playback" "$BUILD/seed/scenario" "$BUILD/seed/playback" "$BUILD/crashes"
+TARGETS=(${FUZZ_TARGETS:-scenario playback record})
+for t in "${TARGETS[@]}"; do mkdir -p "$BUILD/corpus/$t" "$BUILD/seed/$t"; done
+mkdir -p "$BUILD/crashes"
 find scenarios fuzz/regressions -name "*.yaml" -exec cp {} "$BUILD/seed/scenario/" \;
 find scenarios fuzz/regressions -name "*.csv" -exec cp {} "$BUILD/seed/playback/" \;
+find fuzz/seeds fuzz/regressions -name "*.json" -exec cp {} "$BUILD/seed/record/" \; 2>/dev/null || true
 for f in ../shared/paper/obstacles/obs_0[0-2].csv; do
   [ -f "$f" ] && head -n 200 "$f" > "$BUILD/seed/playback/head_$(basename "$f")"
 done
 
 status=0
-per_target=$((SECONDS_TOTAL / 2))
-for target in scenario playback; do
+per_target=$((SECONDS_TOTAL / ${#TARGETS[@]}))
+for target in "${TARGETS[@]}"; do
   log="$BUILD/fuzz_$target.log"
   before=$(ls "$BUILD/crashes" | wc -l)
   dict=()

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "tools/run_setup.hpp"
 #ifdef VOMCTS_HAVE_RENDER
 #include "render/replay.hpp"
 #endif
@@ -74,10 +75,10 @@ void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs) {
       ->check(validator(parse_size));
   cmd.add_option("--delay", flags.delay_cs, "GIF time per step, 1/100 s")
       ->capture_default_str()
-      ->check(CLI::Range(0, 65535));
+      ->transform(decimal_in(0, 65535));
   cmd.add_option("--hold", flags.hold_cs, "GIF time of the final frame, 1/100 s")
       ->capture_default_str()
-      ->check(CLI::Range(0, 65535));
+      ->transform(decimal_in(0, 65535));
 }
 
 void write_render_outputs(const EpisodeRecord& record, const RenderFlags& flags) {

@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <map>
 #include <regex>
-#include <set>
+#include <tuple>
 
 #include "tests/tools/cli.hpp"
 
@@ -47,32 +48,60 @@ void expect_one_line_error(const CliResult& r, const std::string& what, const st
   EXPECT_NE(r.err.find(needle), std::string::npos) << what << ": expected '" << needle << "' in\n" << r.err;
 }
 
-/// Bad files, each with a phrase its error must contain (the path, mostly).
+/// What a command reads, and the arguments it needs besides that file. A new
+/// command must be added here (the test below says so): that is how its
+/// handling of bad files gets tested.
+enum class Input { none, scenario, record };
+struct Use {
+  Input input;
+  std::string extra;  // "OUT" stands for an output folder that must stay empty
+};
+const std::map<std::string, Use> kCommands = {
+    {"planners", {Input::none, ""}},
+    {"check", {Input::scenario, ""}},
+    {"run", {Input::scenario, "--planner stop --out OUT/r.json"}},
+    {"test", {Input::scenario, ""}},
+    {"render", {Input::scenario, "--png OUT/x.png"}},
+    {"replay", {Input::record, "--gif OUT/x.gif"}},
+};
+
+/// Bad files, each with what the error must contain when a scenario reader
+/// and when a record reader gets it.
+struct BadFile {
+  std::string path;
+  std::string scenario_phrase;
+  std::string record_phrase;
+};
+
 struct BadFiles {
   TempDir dir{"cli_inputs"};
-  std::vector<std::pair<std::string, std::string>> cases;  // path, phrase
+  std::vector<BadFile> cases;
   BadFiles() {
-    cases.push_back({(dir / "missing.yaml").string(), "no such file"});
+    const auto add = [&](const std::string& path, const std::string& scenario, const std::string& record) {
+      cases.push_back({path, scenario, record});
+    };
+    add((dir / "missing.yaml").string(), "missing.yaml: no such file", "missing.yaml: no such file");
     std::filesystem::create_directories(dir / "a_dir");
-    cases.push_back({(dir / "a_dir").string(), "a_dir"});
-    cases.push_back({dir.write("empty.yaml", ""), "empty.yaml"});
+    // (`test` takes folders: an empty one has no cases, which it says, naming it)
+    add((dir / "a_dir").string(), "a_dir", "a_dir: is a directory");
+    add(dir.write("empty.yaml", ""), "empty.yaml: (file): empty scenario", "empty.yaml: not JSON");
     std::string binary;
     for (int i = 0; i < 4096; ++i) binary.push_back(static_cast<char>((i * 7919 + 13) % 256));
-    cases.push_back({dir.write("binary.yaml", binary), "binary.yaml"});
+    add(dir.write("binary.yaml", binary), "binary.yaml:1:2: (encoding)", "binary.yaml: not JSON");
     const std::string huge = dir.write("huge.yaml", "x");
-    std::filesystem::resize_file(huge, 100u << 20);  // sparse
-    cases.push_back({huge, "too large"});
-    cases.push_back({"/dev/zero", "/dev/zero: not a regular file"});
-    cases.push_back({dir.write("huge_int.yaml", "episode: {max_steps: 99999999999999999999999}\n"),
-                     "huge_int.yaml:1:22: episode.max_steps: expected an integer"});
-    cases.push_back({dir.write("huge_real.yaml", "robot: {start: [1e999, 1]}\n"),
-                     "huge_real.yaml:1:17: robot.start[0]: expected a finite number"});
-    cases.push_back({dir.write("huge_seed.yaml", "expect: {planner: stop, seed: 99999999999999999999}\n"),
-                     "huge_seed.yaml:1:31: expect.seed"});
-    cases.push_back({dir.write("huge_count.yaml", "obstacles: [{count: 1000000000000}]\n"),
-                     "huge_count.yaml:1:21: obstacles[0].count"});
-    cases.push_back({dir.write("newline_in_value.yaml", "robot: {start: \"a\\nb\"}\n"),
-                     "newline_in_value.yaml:1:16: robot.start"});
+    std::filesystem::resize_file(huge, 100u << 20);  // sparse; over the scenario limit, under the record one
+    add(huge, "huge.yaml: too large", "huge.yaml: not JSON");
+    add("/dev/zero", "/dev/zero: not a regular file", "/dev/zero: not a regular file");
+    add(dir.write("huge_int.yaml", "episode: {max_steps: 99999999999999999999999}\n"),
+        "huge_int.yaml:1:22: episode.max_steps: expected an integer", "huge_int.yaml: not JSON");
+    add(dir.write("huge_real.yaml", "robot: {start: [1e999, 1]}\n"),
+        "huge_real.yaml:1:17: robot.start[0]: expected a finite number", "huge_real.yaml: not JSON");
+    add(dir.write("huge_seed.yaml", "expect: {planner: stop, seed: 99999999999999999999}\n"),
+        "huge_seed.yaml:1:31: expect.seed", "huge_seed.yaml: not JSON");
+    add(dir.write("huge_count.yaml", "obstacles: [{count: 1000000000000}]\n"),
+        "huge_count.yaml:1:21: obstacles[0].count", "huge_count.yaml: not JSON");
+    add(dir.write("newline_in_value.yaml", "robot: {start: \"a\\nb\"}\n"),
+        "newline_in_value.yaml:1:16: robot.start: expected [x, y], got 'a\\nb'", "newline_in_value.yaml: not JSON");
   }
 };
 
@@ -80,13 +109,44 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
   const auto commands = subcommands();
   ASSERT_GE(commands.size(), 4u);  // planners, check, run, test at least
   BadFiles bad;
+  TempDir out("cli_inputs_out");
   for (const std::string& cmd : commands) {
-    for (const auto& [path, phrase] : bad.cases) {
-      const CliResult r = run_vomcts(cmd + " " + path);
-      // A command that takes no file says so (also one line); the others name the problem.
-      const bool takes_file = r.err.find("not expected") == std::string::npos;
-      expect_one_line_error(r, cmd + " " + path, takes_file ? phrase : "not expected");
+    ASSERT_TRUE(kCommands.count(cmd)) << "new command '" << cmd
+                                      << "': add it to kCommands (what it reads, what else it needs)";
+    const Use& use = kCommands.at(cmd);
+    const std::string extra = std::regex_replace(use.extra, std::regex("OUT"), out.path().string());
+    for (const BadFile& f : bad.cases) {
+      const CliResult r = run_vomcts(cmd + " " + f.path + " " + extra);
+      const std::string phrase = use.input == Input::none       ? "not expected"
+                                 : use.input == Input::scenario ? f.scenario_phrase
+                                                                : f.record_phrase;
+      expect_one_line_error(r, cmd + " " + f.path, phrase);
     }
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(out.path())) << "a failed command left output behind";
+}
+
+TEST(CliInputs, HugeNumbersInARecord) {
+  TempDir dir("cli_record");
+  const std::string rec = (dir / "r.json").string();
+  ASSERT_EQ(run_vomcts("run " + std::string(VOMCTS_SOURCE_DIR) +
+                       "/scenarios/regression/head_on.yaml --planner straight --out " + rec).exit_code, 0);
+  const std::string text = testing_cli::slurp(rec);
+  const std::vector<std::tuple<std::string, std::string, std::string>> edits = {
+      // header.world.substeps and header.seed (dump(1): one space per level;
+      // the header's copy of the scenario has its own, unchecked, fields)
+      {"\n   \"substeps\": 20", "\n   \"substeps\": 1e300", "record: substeps: expected an integer"},
+      {"\n   \"substeps\": 20", "\n   \"substeps\": 99999999999999999999", "record: substeps: expected an integer"},
+      {"\n   \"substeps\": 20", "\n   \"substeps\": 1e400", "not JSON"},
+      {"\n  \"seed\": 1", "\n  \"seed\": -1", "record: header.seed"},
+  };
+  for (const auto& [from, to, phrase] : edits) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    const std::string bad = dir.write("bad.json", std::string(text).replace(at, from.size(), to));
+    expect_one_line_error(run_vomcts("replay " + bad + " --gif " + (dir / "x.gif").string()), to,
+                          bad + ": " + phrase);
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.gif"));
   }
 }
 
