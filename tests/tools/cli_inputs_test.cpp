@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include <map>
-#include <regex>
+#include <cctype>
 #include <tuple>
 
 #include "tests/tools/cli.hpp"
@@ -32,8 +32,11 @@ std::vector<std::string> subcommands() {
       in_list = true;
       continue;
     }
-    std::smatch m;
-    if (in_list && std::regex_match(line, m, std::regex(R"(^  ([a-z][a-z_-]*)\b.*)"))) out.push_back(m[1]);
+    // "  name      description": two spaces, then the name (std::regex trips
+    // gcc's -Wmaybe-uninitialized in the sanitizer build).
+    if (!in_list || line.rfind("  ", 0) != 0 || line.size() < 3 || !std::islower(static_cast<unsigned char>(line[2])))
+      continue;
+    out.push_back(line.substr(2, line.find(' ', 2) - 2));
   }
   return out;
 }
@@ -114,7 +117,8 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
     ASSERT_TRUE(kCommands.count(cmd)) << "new command '" << cmd
                                       << "': add it to kCommands (what it reads, what else it needs)";
     const Use& use = kCommands.at(cmd);
-    const std::string extra = std::regex_replace(use.extra, std::regex("OUT"), out.path().string());
+    std::string extra = use.extra;
+    if (const auto at = extra.find("OUT"); at != std::string::npos) extra.replace(at, 3, out.path().string());
     for (const BadFile& f : bad.cases) {
       const CliResult r = run_vomcts(cmd + " " + f.path + " " + extra);
       const std::string phrase = use.input == Input::none       ? "not expected"
