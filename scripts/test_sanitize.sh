@@ -7,6 +7,7 @@
 # ~25 s normally and ~110 s here; it runs in the normal build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+SOURCE_DIR=$PWD
 BUILD_DIR=${VOMCTS_ASAN_BUILD_DIR:-build-asan}
 JOBS=${VOMCTS_JOBS:-$(nproc)}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOMCTS_SANITIZE=ON ${VOMCTS_CMAKE_ARGS:-} >/dev/null
@@ -14,5 +15,6 @@ nice cmake --build "$BUILD_DIR" -j"$JOBS"
 cd "$BUILD_DIR"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SOURCE_DIR/scripts/lsan_suppressions.txt:print_suppressions=0}
 EXCLUDE=${VOMCTS_ASAN_EXCLUDE:-'^Behaviour\.StaticObstaclesVoPlannersNeverCollide$'}
 nice ctest --output-on-failure -j"$JOBS" --timeout 900 -E "$EXCLUDE"

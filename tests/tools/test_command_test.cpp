@@ -77,12 +77,20 @@ TEST(TestCommand, ExplicitFileWithoutExpectationsAndMissingPathsAreErrors) {
 }
 
 TEST(TestCommand, ParallelRunReportsTheSameLinesInTheSameOrder) {
-  const std::string dir = std::string(VOMCTS_SOURCE_DIR) + "/scenarios/regression";
-  const auto serial = run_vomcts("test " + dir);
-  const auto parallel = run_vomcts("test " + dir + " --jobs 4");
+  // The quick shipped cases (the planner ones cost minutes under ASan; the
+  // `regression` ctest runs them all).
+  const std::string dir = std::string(VOMCTS_SOURCE_DIR) + "/scenarios/regression/";
+  std::string args;
+  for (const char* f : {"head_on", "crossing", "side_hit", "overtaking", "stopped_hit", "grazing_static",
+                        "border_wall", "interior_wall", "missed_by_step_end", "playback_stopped",
+                        "stop_static_field", "paper_intention"})
+    args += " " + dir + f + ".yaml";
+  const auto serial = run_vomcts("test" + args);
+  const auto parallel = run_vomcts("test" + args + " --jobs 4");
   EXPECT_EQ(serial.exit_code, 0) << serial.out;
   EXPECT_EQ(parallel.out, serial.out);
-  EXPECT_GE(count_lines(serial.out), 16);  // >= 15 cases and the closing line
+  EXPECT_EQ(count_lines(serial.out), 18);  // 17 cases and the closing line
+  EXPECT_NE(serial.out.find("\n17 passed, 0 failed\n"), std::string::npos) << serial.out;
 }
 
 TEST(TestCommand, UpdateRewritesOnlyTheHashTextAndSaysWhich) {
