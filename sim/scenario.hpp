@@ -15,6 +15,10 @@
 #include "core/geometry.hpp"
 #include "core/reward.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace vomcts {
 
 /// Which check ends an episode on a collision.
@@ -135,6 +139,9 @@ Scenario load_scenario(const std::string& path);
 /// relative playback paths resolve against `base_dir`.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                         const std::string& base_dir = ".");
+/// Same, from a parsed YAML document (sweeps merge overrides into one).
+Scenario parse_scenario_node(const YAML::Node& root, const std::string& name_for_errors,
+                             const std::string& base_dir = ".");
 
 /// Every obstacle of the scenario for this seed: explicit ones, then the
 /// groups placed with the stream derive_seed(seed, "placement").

@@ -54,7 +54,7 @@ void expect_one_line_error(const CliResult& r, const std::string& what, const st
 /// What a command reads, and the arguments it needs besides that file. A new
 /// command must be added here (the test below says so): that is how its
 /// handling of bad files gets tested.
-enum class Input { none, scenario, record };
+enum class Input { none, scenario, record, other };  // other: the error must name the path
 struct Use {
   Input input;
   std::string extra;  // "OUT" stands for an output folder that must stay empty
@@ -66,6 +66,9 @@ const std::map<std::string, Use> kCommands = {
     {"test", {Input::scenario, ""}},
     {"render", {Input::scenario, "--png OUT/x.png"}},
     {"replay", {Input::record, "--gif OUT/x.gif"}},
+    {"sweep", {Input::other, "--out OUT/sweep"}},   // a sweep spec
+    {"merge", {Input::other, "--out OUT/merged"}},  // sweep folders
+    {"report", {Input::other, ""}},                 // a sweep folder
 };
 
 /// Bad files, each with what the error must contain when a scenario reader
@@ -123,7 +126,8 @@ TEST(CliInputs, EveryCommandRejectsEveryBadFileWithOneLine) {
       const CliResult r = run_vomcts(cmd + " " + f.path + " " + extra);
       const std::string phrase = use.input == Input::none       ? "not expected"
                                  : use.input == Input::scenario ? f.scenario_phrase
-                                                                : f.record_phrase;
+                                 : use.input == Input::record   ? f.record_phrase
+                                                                : f.path;
       expect_one_line_error(r, cmd + " " + f.path, phrase);
     }
   }
