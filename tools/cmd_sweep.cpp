@@ -9,6 +9,7 @@
 #include "sweep/runner.hpp"
 #include "sweep/spec.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
 
 namespace vomcts::cli {
 
@@ -45,7 +46,7 @@ void add_sweep_command(CLI::App& app, Action& chosen) {
   cmd->add_option("spec", args.spec, "sweep spec YAML (see docs/experiments.md)")->required();
   cmd->add_option("--out", args.out, "output folder (created; reused to resume)")->required();
   cmd->add_option("--jobs,-j", args.jobs, "worker threads (default: every core)")
-      ->check(CLI::Range(1, 1024));
+      ->transform(decimal_in(1, 1024));
   cmd->add_option("--shard", args.shard, "run only shard i of N (1-based), e.g. 2/8");
   cmd->add_flag("--dry-run", args.dry_run, "list the cells and how many are done; run nothing");
   cmd->add_flag("--no-progress", args.no_progress, "no progress bar (it is off anyway when stderr is not a terminal)");

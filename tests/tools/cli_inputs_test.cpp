@@ -186,6 +186,10 @@ TEST(CliInputs, HugeAndMalformedNumbersInOptions) {
       {"run " + kPaper + " --planner straight --set slow_down=99999999999999999999", "slow_down"},
       {"test " + kPaper + " --jobs 99999999999999999999", "--jobs"},
       {"test " + kPaper + " --jobs 0", "--jobs"},
+      {"sweep " + kPaper + " --out /nonexistent/x --jobs 99999999999999999999", "--jobs"},
+      {"sweep " + kPaper + " --out /nonexistent/x --jobs 0x10", "--jobs"},
+      {"render " + kPaper + " --png /nonexistent/x.png --seed 99999999999999999999", "--seed"},
+      {"replay " + kPaper + " --gif /nonexistent/x.gif --delay 99999", "--delay"},
   };
   for (const auto& [args, needle] : cases) expect_one_line_error(run_vomcts(args), args, needle);
 }
