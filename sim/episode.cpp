@@ -23,20 +23,6 @@ void fill_header(EpisodeRecord& r, const Scenario& s, const World& world, std::u
   r.initial_obstacles = world.obstacles();
 }
 
-/// Running episode hash: the same words episode_hash() reads from a record.
-void hash_state(Fnv1a64& h, std::int64_t step, const RobotPose& robot,
-                const std::vector<ObstacleState>& obstacles) {
-  h.add_i64(step);
-  h.add_double(robot.position.x());
-  h.add_double(robot.position.y());
-  h.add_i64(static_cast<std::int64_t>(obstacles.size()));
-  for (const ObstacleState& o : obstacles) {
-    h.add_i64(o.id);
-    h.add_double(o.position.x());
-    h.add_double(o.position.y());
-  }
-}
-
 bool snapshot_is_finite(const Snapshot& s) {
   bool ok = std::isfinite(s.robot.position.x()) && std::isfinite(s.robot.position.y()) &&
             std::isfinite(s.robot.heading);
@@ -123,7 +109,7 @@ EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed) {
   fill_header(r, scenario, world, seed);
   r.summary.min_clearance = world.clearance();
   Fnv1a64 h;
-  hash_state(h, -1, r.initial_robot, r.initial_obstacles);
+  hash_episode_state(h, -1, r.initial_robot, r.initial_obstacles);
   r.summary.hash = h.value();
   return r;
 }
@@ -142,7 +128,7 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
   sum.outcome = Outcome::timeout;
   sum.min_clearance = world.clearance();
   Fnv1a64 hash;
-  hash_state(hash, -1, record.initial_robot, record.initial_obstacles);
+  hash_episode_state(hash, -1, record.initial_robot, record.initial_obstacles);
 
   planner.reset();
   Vec2 previous_position = record.initial_robot.position;
@@ -178,7 +164,7 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
     planning_total += st.planning_time;
     sum.max_planning_time = std::max(sum.max_planning_time, st.planning_time);
     sum.steps = k + 1;
-    hash_state(hash, k, st.robot, st.obstacles);
+    hash_episode_state(hash, k, st.robot, st.obstacles);
 
     const StepEvent event = res.event;
     if (res.ending && event != StepEvent::none) sum.collision = res.ending;

@@ -29,23 +29,24 @@ std::optional<Outcome> outcome_from_string(const std::string& s) {
   return std::nullopt;
 }
 
-std::uint64_t episode_hash(const EpisodeRecord& r) {
-  // Documented in docs/record.md: FNV-1a 64 over little-endian 8-byte words.
-  Fnv1a64 h;
-  auto add_state = [&h](std::int64_t step, const RobotPose& robot,
+void hash_episode_state(Fnv1a64& h, std::int64_t step, const RobotPose& robot,
                         const std::vector<ObstacleState>& obstacles) {
-    h.add_i64(step);
-    h.add_double(robot.position.x());
-    h.add_double(robot.position.y());
-    h.add_i64(static_cast<std::int64_t>(obstacles.size()));
-    for (const ObstacleState& o : obstacles) {
-      h.add_i64(o.id);
-      h.add_double(o.position.x());
-      h.add_double(o.position.y());
-    }
-  };
-  add_state(-1, r.initial_robot, r.initial_obstacles);
-  for (const StepRecord& s : r.steps) add_state(s.step, s.robot, s.obstacles);
+  // Documented in docs/record.md: FNV-1a 64 over little-endian 8-byte words.
+  h.add_i64(step);
+  h.add_double(robot.position.x());
+  h.add_double(robot.position.y());
+  h.add_i64(static_cast<std::int64_t>(obstacles.size()));
+  for (const ObstacleState& o : obstacles) {
+    h.add_i64(o.id);
+    h.add_double(o.position.x());
+    h.add_double(o.position.y());
+  }
+}
+
+std::uint64_t episode_hash(const EpisodeRecord& r) {
+  Fnv1a64 h;
+  hash_episode_state(h, -1, r.initial_robot, r.initial_obstacles);
+  for (const StepRecord& s : r.steps) hash_episode_state(h, s.step, s.robot, s.obstacles);
   return h.value();
 }
 

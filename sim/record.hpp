@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/action.hpp"
+#include "core/hash.hpp"
 #include "core/planner.hpp"
 #include "core/snapshot.hpp"
 
@@ -118,6 +119,12 @@ struct EpisodeRecord {
 /// The episode hash over the initial state and every step's robot and
 /// obstacle positions, as documented in docs/record.md.
 std::uint64_t episode_hash(const EpisodeRecord& record);
+
+/// Adds one state's words to a running episode hash (step -1 is the initial
+/// state): the episode loop hashes as it goes, with or without kept steps,
+/// and episode_hash() re-reads a record through the same words.
+void hash_episode_state(Fnv1a64& h, std::int64_t step, const RobotPose& robot,
+                        const std::vector<ObstacleState>& obstacles);
 
 /// Hash as 16 lower-case hex digits.
 std::string hash_hex(std::uint64_t h);
