@@ -13,14 +13,14 @@
 
 #include "core/error.hpp"
 #include "planners/registry.hpp"
-#include "tests/planners/snapshots.hpp"
+#include "tests/planners/snapshot_util.hpp"
 
 namespace vomcts {
 namespace {
 
-using testing_support::add_obstacle;
-using testing_support::paper_problem;
-using testing_support::snapshot_at;
+using test::add_obstacle;
+using test::paper_problem;
+using test::snapshot_at;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -187,12 +187,12 @@ Snapshot crowded(const ProblemSpec& problem, Rng& rng, bool static_only) {
   for (int i = 0; i < n; ++i) {
     const double speed = static_only || rng.uniform() < 0.25 ? 0.0 : rng.uniform(0.0, 0.3);
     const double d = static_only ? rng.uniform(0.505, 0.75) : rng.uniform(0.52, 1.1);
-    add_obstacle(s, p + d * unit(rng.uniform(-kPi, kPi)), speed);
+    add_obstacle(s, p + d * unit(rng.uniform(-kPi, kPi)), 0.2, speed);
   }
   // Farther ones, which escape's filter of binding obstacles must weigh right.
   const int far = static_cast<int>(rng.below(5));
   for (int i = 0; i < far; ++i)
-    add_obstacle(s, p + rng.uniform(0.8, 1.6) * unit(rng.uniform(-kPi, kPi)),
+    add_obstacle(s, p + rng.uniform(0.8, 1.6) * unit(rng.uniform(-kPi, kPi)), 0.2,
                  static_only ? 0.0 : rng.uniform(0.0, 0.3));
   return s;
 }

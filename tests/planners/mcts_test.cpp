@@ -12,7 +12,7 @@
 
 #include "planners/registry.hpp"
 #include "planners/vo/velocity_obstacles.hpp"
-#include "tests/planners/snapshots.hpp"
+#include "tests/planners/snapshot_util.hpp"
 
 // Counts heap allocations while `g_counting` is set (this test binary only).
 namespace {
@@ -53,10 +53,10 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace vomcts {
 namespace {
 
-using testing_support::add_obstacle;
-using testing_support::paper_problem;
-using testing_support::random_snapshot;
-using testing_support::snapshot_at;
+using test::add_obstacle;
+using test::paper_problem;
+using test::random_snapshot_with_close_obstacles;
+using test::snapshot_at;
 
 const char* const kPlanners[] = {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2",
                                  "vo_planner"};
@@ -120,7 +120,7 @@ TEST(Planners, ReturnActionsOfTheirActionSetOnRandomSnapshots) {
       SCOPED_TRACE(std::string(name) + " " + fallback);
       const auto planner = make(name, 20, fallback);
       for (int n = 0; n < 150; ++n) {
-        const Snapshot s = random_snapshot(*problem, gen);
+        const Snapshot s = random_snapshot_with_close_obstacles(*problem, gen);
         Rng rng(derive_seed(5, "planner", static_cast<std::uint64_t>(n)));
         expect_valid(name, s, planner->plan(s, rng).action, vo_settings(fallback));
       }
@@ -207,8 +207,8 @@ TEST(Planners, BoxedInVoPlannersStandStill) {
 TEST(Planners, SameSnapshotAndSeedGiveTheSameDecision) {
   const auto problem = paper_problem();
   Rng gen(derive_seed(4, "random_snapshots"));
-  const Snapshot a = random_snapshot(*problem, gen);
-  const Snapshot b = random_snapshot(*problem, gen);
+  const Snapshot a = random_snapshot_with_close_obstacles(*problem, gen);
+  const Snapshot b = random_snapshot_with_close_obstacles(*problem, gen);
   for (const char* name : kPlanners) {
     const auto p1 = make(name, 80);
     const auto p2 = make(name, 80);
@@ -234,7 +234,7 @@ TEST(Mcts, StatisticsDescribeTheTree) {
   for (const char* name : {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2"}) {
     const auto planner = make(name, 150);
     for (int n = 0; n < 20; ++n) {
-      const Snapshot s = random_snapshot(*problem, gen);
+      const Snapshot s = random_snapshot_with_close_obstacles(*problem, gen);
       Rng rng(static_cast<std::uint64_t>(n));
       const PlanResult r = planner->plan(s, rng);
       const auto& sc = r.stats.scalars;
@@ -288,7 +288,7 @@ TEST(Mcts, CollidingActionsAreTerminalAtMinus100) {
 TEST(Mcts, AnytimeModeReportsTheSimulationsRun) {
   const auto problem = paper_problem();
   Rng gen(derive_seed(8, "random_snapshots"));
-  const Snapshot s = random_snapshot(*problem, gen);
+  const Snapshot s = random_snapshot_with_close_obstacles(*problem, gen);
   Params p = default_params("mcts_vo_tree");
   p.set("time_budget", "0.003");
   const auto planner = make_planner("mcts_vo_tree", p);
@@ -309,7 +309,7 @@ TEST(Mcts, SearchAllocatesNothingPerSimulation) {
   // meet states the warm-up did not: the VO buffers are sized per step.
   const auto problem = paper_problem();
   Rng gen(derive_seed(10, "random_snapshots"));
-  Snapshot constrained = random_snapshot(*problem, gen);
+  Snapshot constrained = random_snapshot_with_close_obstacles(*problem, gen);
   add_obstacle(constrained, constrained.robot.position + 0.9 * unit(constrained.robot.heading));
   // Nothing safe at the root, and often in the tree: escape's scratch is reused too.
   Snapshot pincer = snapshot_at(*problem, {5, 5}, 0.0);

@@ -26,20 +26,27 @@ inline std::unique_ptr<ProblemSpec> paper_problem() {
   return p;
 }
 
-/// The robot at the paper's start: (1, 1), heading pi/8, at rest.
-inline Snapshot start_snapshot(const ProblemSpec& problem) {
+/// The robot at `robot` with `heading` (rad), at rest, and no obstacles.
+inline Snapshot snapshot_at(const ProblemSpec& problem, const Vec2& robot, double heading) {
   Snapshot s;
   s.problem = &problem;
-  s.robot.position = Vec2(1, 1);
-  s.robot.heading = kPi / 8;
+  s.robot.position = robot;
+  s.robot.heading = heading;
   return s;
 }
 
-inline void add_obstacle(Snapshot& s, const Vec2& p, double radius = 0.2) {
+/// The robot at the paper's start: (1, 1), heading pi/8, at rest.
+inline Snapshot start_snapshot(const ProblemSpec& problem) {
+  return snapshot_at(problem, Vec2(1, 1), kPi / 8);
+}
+
+/// An obstacle with the next free id; radius in m, max speed in m/s.
+inline void add_obstacle(Snapshot& s, const Vec2& p, double radius = 0.2, double max_speed = 0.2) {
   ObstacleView o;
   o.id = static_cast<int>(s.obstacles.size());
   o.position = p;
   o.radius = radius;
+  o.max_speed = max_speed;
   s.obstacles.push_back(o);
 }
 
@@ -52,6 +59,19 @@ inline Snapshot random_snapshot(const ProblemSpec& problem, Rng& rng, int count)
   s.robot.heading = rng.uniform(-kPi, kPi);
   s.robot.speed = rng.uniform(s.robot.min_speed, s.robot.max_speed);
   for (int i = 0; i < count; ++i) add_obstacle(s, Vec2(rng.uniform(0, 10), rng.uniform(0, 10)));
+  return s;
+}
+
+/// A random robot pose in the map with 0..40 obstacles anywhere and 0..3
+/// within 0.4-1.2 m of the robot's centre, where VO constraints bind.
+inline Snapshot random_snapshot_with_close_obstacles(const ProblemSpec& problem, Rng& rng) {
+  Snapshot s = snapshot_at(problem, {rng.uniform(0.3, 9.7), rng.uniform(0.3, 9.7)},
+                           rng.uniform(-kPi, kPi));
+  const int far = static_cast<int>(rng.below(41));
+  for (int i = 0; i < far; ++i) add_obstacle(s, {rng.uniform(0, 10), rng.uniform(0, 10)});
+  const int near = static_cast<int>(rng.below(4));
+  for (int i = 0; i < near; ++i)
+    add_obstacle(s, s.robot.position + rng.uniform(0.4, 1.2) * unit(rng.uniform(-kPi, kPi)));
   return s;
 }
 

@@ -5,14 +5,14 @@
 #include <set>
 
 #include "planners/vo/velocity_obstacles.hpp"
-#include "tests/planners/snapshots.hpp"
+#include "tests/planners/snapshot_util.hpp"
 
 namespace vomcts {
 namespace {
 
-using testing_support::add_obstacle;
-using testing_support::paper_problem;
-using testing_support::snapshot_at;
+using test::add_obstacle;
+using test::paper_problem;
+using test::snapshot_at;
 
 VoHeadings headings_of(const Snapshot& s) {
   VelocityObstacles vo;
