@@ -25,6 +25,13 @@ std::string resolve(const std::string& base, const std::string& file) {
   return p.is_absolute() ? file : (fs::path(base) / p).lexically_normal().string();
 }
 
+/// An obstacle file the spec names, for a scenario document that resolves
+/// relative paths against the scenario's own folder: absolute, so it means
+/// what the spec meant wherever the scenario file lives.
+std::string absolute_for_scenario(const std::string& path) {
+  return fs::absolute(fs::path(path)).lexically_normal().string();
+}
+
 /// Names that go into keys and file names: no separators, no spaces.
 bool is_plain_name(const std::string& s) {
   static const std::regex ok("[A-Za-z0-9_.+-]+");
@@ -194,7 +201,7 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& over
         if (entry.IsMap() && entry["playback"].IsScalar()) {
           YAML::Node copy(YAML::NodeType::Map);
           for (const auto& f : entry) copy[f.first.Scalar()] = f.second;
-          copy["playback"] = resolve(over_dir, entry["playback"].Scalar());
+          copy["playback"] = absolute_for_scenario(resolve(over_dir, entry["playback"].Scalar()));
           list.push_back(copy);
         } else {
           list.push_back(entry);
@@ -338,7 +345,7 @@ class SpecLoader {
     if (e.overrides) merge_into(doc, *e.overrides, base_, true);
     if (playback_file) {
       YAML::Node entry(YAML::NodeType::Map);
-      entry["playback"] = *playback_file;
+      entry["playback"] = absolute_for_scenario(*playback_file);
       YAML::Node list(YAML::NodeType::Sequence);
       list.push_back(entry);
       doc["obstacles"] = list;
@@ -355,8 +362,14 @@ class SpecLoader {
               std::string("the scenario with the spec's overrides is not valid: ") + err.what());
     }
     s.path = e.file;
+    // Obstacle files enter the hash by content (hash_playback), not by path:
+    // the path is absolute, and a moved checkout must still resume its runs.
+    nlohmann::json content = yaml_to_json(doc);
+    if (content.contains("obstacles") && content["obstacles"].is_array())
+      for (nlohmann::json& o : content["obstacles"])
+        if (o.is_object()) o.erase("playback");
     Fnv1a64 h;
-    for (const char c : yaml_to_json(doc).dump()) h.add_u64(static_cast<unsigned char>(c));
+    for (const char c : content.dump()) h.add_u64(static_cast<unsigned char>(c));
     hash_playback(h, s);
     Variant v;
     v.content_hash = h.value();

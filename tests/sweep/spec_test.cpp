@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
 #include "core/error.hpp"
@@ -127,6 +128,37 @@ TEST(SweepSpec, PlaybackGivesEachSeedItsFileAndSkipsAbsentOnes) {
         << e.what();
     EXPECT_NE(std::string(e.what()).find("obs_02.csv"), std::string::npos) << e.what();
   }
+}
+
+TEST(SweepSpec, PlaybackPathIsTheSpecsWhenScenarioAndSpecLiveApartAndTheSpecPathIsRelative) {
+  // experiments/paper_playback.yaml's layout: the spec in one folder, the
+  // scenario in another, the obstacle files in a third, the spec named by a
+  // relative path (as a user types it from the repository root).
+  test::ScratchDir dir("playback_apart");
+  std::filesystem::create_directories(dir / "exp");
+  std::filesystem::create_directories(dir / "scen");
+  std::filesystem::create_directories(dir / "obs");
+  std::filesystem::copy_file(paper_scenario(), dir / "scen/paper.yaml");
+  test::write_text(dir / "obs/obs_00.csv", "step,id,x,y\n0,0,5,5\n1,0,5.1,5\n");
+  const std::string spec = "scenarios:\n  - file: ../scen/paper.yaml\n    playback: ../obs/obs_{seed:02}.csv\n"
+                           "    overrides: {episode: {collision: step_end}}\nseeds: [0]\nplanners: [stop]\n";
+  const auto old_cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  Sweep relative;
+  try {
+    relative = parse_sweep(spec, "exp/spec.yaml", "exp");
+  } catch (...) {
+    std::filesystem::current_path(old_cwd);
+    throw;
+  }
+  std::filesystem::current_path(old_cwd);
+  ASSERT_EQ(relative.cells.size(), 1u);
+  EXPECT_EQ(relative.cells[0].world->obstacles.size(), 1u);
+  // The same spec read by its absolute path, from elsewhere, is the same cell:
+  // the resume key does not depend on where the user stood.
+  const Sweep absolute = parse_sweep(spec, "spec.yaml", dir / "exp");
+  ASSERT_EQ(absolute.cells.size(), 1u);
+  EXPECT_EQ(relative.cells[0].config, absolute.cells[0].config);
 }
 
 TEST(SweepSpec, ShardsPartitionTheCellsDeterministically) {
