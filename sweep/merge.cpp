@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "sim/atomic_file.hpp"
@@ -9,69 +11,111 @@
 
 namespace vomcts {
 
-MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string& out) {
-  namespace fs = std::filesystem;
-  VOMCTS_CHECK(!inputs.empty(), "merge: no input folders");
-  // Check every input before creating anything, so a bad call leaves no folder behind.
-  for (const std::string& in : inputs)
-    VOMCTS_CHECK(fs::is_directory(in) && fs::is_regular_file(fs::path(in) / kEpisodesFile), in,
-                 ": not a sweep folder (no ", kEpisodesFile, " in it)");
-  fs::create_directories(out);
-  const fs::path out_dir = fs::absolute(out).lexically_normal();
-  // Holding OUT's row file open locks it against a sweep writing there now.
-  RowAppender lock((out_dir / kEpisodesFile).string());
+namespace {
 
+namespace fs = std::filesystem;
+
+/// Everything a merge will write, gathered and checked before anything is.
+struct MergePlan {
+  std::vector<nlohmann::json> rows;
+  std::vector<std::pair<fs::path, fs::path>> record_copies;  ///< from -> to
+  std::string info;                                          ///< sweep.json text, "" when none
   MergeStats stats;
-  std::vector<nlohmann::json> merged;
+};
+
+/// Reads and checks every input (and OUT's own rows, when it has some)
+/// without creating or changing anything.
+MergePlan plan_merge(const std::vector<std::string>& inputs, const fs::path& out_dir) {
+  MergePlan plan;
   std::map<std::string, std::string> config_of;  // key -> config
-  std::string info;
-  const fs::path info_path = out_dir / kSweepInfoFile;
-  if (fs::exists(info_path)) info = read_text_file(info_path.string());
-  auto take = [&](const std::vector<nlohmann::json>& rows, const std::vector<int>& lines,
-                  const std::string& name, const fs::path& from) {
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      nlohmann::json row = rows[i];
+  auto take = [&](const RowsFile& f, const std::string& name, const fs::path& from) {
+    if (f.torn_tail) ++plan.stats.torn_tails;
+    for (std::size_t i = 0; i < f.rows.size(); ++i) {
+      const nlohmann::json& row = f.rows[i];
       const std::string key = row["key"].get<std::string>();
       const std::string config = row.value("config", std::string());
       const auto [it, fresh] = config_of.emplace(key, config);
       if (!fresh) {
-        VOMCTS_CHECK(it->second == config, name, ":", lines[i], ": cell ", key,
+        VOMCTS_CHECK(it->second == config, name, ":", f.lines[i], ": cell ", key,
                      " also appears with other settings (config ", it->second, " vs ", config,
                      "): these folders come from different specs");
-        ++stats.duplicates;
+        ++plan.stats.duplicates;
         continue;
       }
       if (row.contains("record") && from != out_dir) {
         const fs::path rel = row["record"].get<std::string>();
-        fs::create_directories((out_dir / rel).parent_path());
-        fs::copy_file(from / rel, out_dir / rel, fs::copy_options::overwrite_existing);
+        VOMCTS_CHECK(fs::is_regular_file(from / rel), name, ":", f.lines[i], ": record ",
+                     (from / rel).string(), " not found");
+        plan.record_copies.emplace_back(from / rel, out_dir / rel);
       }
-      merged.push_back(std::move(row));
+      plan.rows.push_back(row);
     }
   };
-  take(lock.existing().rows, lock.existing().lines, (out_dir / kEpisodesFile).string(), out_dir);
-
+  auto take_info = [&](const fs::path& dir) {
+    if (!fs::exists(dir / kSweepInfoFile)) return;
+    const std::string other = read_text_file((dir / kSweepInfoFile).string());
+    VOMCTS_CHECK(plan.info.empty() || other == plan.info, (dir / kSweepInfoFile).string(),
+                 ": differs from the other folders' sweep.json (different specs?)");
+    plan.info = other;
+  };
+  if (fs::is_regular_file(out_dir / kEpisodesFile)) {
+    take(read_rows((out_dir / kEpisodesFile).string()), (out_dir / kEpisodesFile).string(), out_dir);
+    take_info(out_dir);
+  }
   for (const std::string& in : inputs) {
     const fs::path dir = fs::absolute(in).lexically_normal();
     if (dir == out_dir) continue;  // already taken
     const fs::path rows_path = dir / kEpisodesFile;
-    VOMCTS_CHECK(fs::is_regular_file(rows_path), rows_path.string(), ": not found");
-    const RowsFile f = read_rows(rows_path.string());
-    if (f.torn_tail) ++stats.torn_tails;
-    if (fs::exists(dir / kSweepInfoFile)) {
-      const std::string other = read_text_file((dir / kSweepInfoFile).string());
-      VOMCTS_CHECK(info.empty() || other == info, (dir / kSweepInfoFile).string(),
-                   ": differs from the other folders' sweep.json (different specs?)");
-      info = other;
-    }
-    take(f.rows, f.lines, rows_path.string(), dir);
+    take(read_rows(rows_path.string()), rows_path.string(), dir);
+    take_info(dir);
   }
-  std::string text;
-  for (const nlohmann::json& r : merged) text += r.dump() + "\n";
-  write_file_atomically((out_dir / kEpisodesFile).string(), text);
-  if (!info.empty()) write_file_atomically(info_path.string(), info);
-  stats.rows = static_cast<int>(merged.size());
-  return stats;
+  return plan;
+}
+
+}  // namespace
+
+MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string& out) {
+  VOMCTS_CHECK(!inputs.empty(), "merge: no input folders");
+  for (const std::string& in : inputs)
+    VOMCTS_CHECK(fs::is_directory(in) && fs::is_regular_file(fs::path(in) / kEpisodesFile), in,
+                 ": not a sweep folder (no ", kEpisodesFile, " in it)");
+  const fs::path out_dir = fs::absolute(out).lexically_normal();
+  VOMCTS_CHECK(!fs::exists(out_dir) || fs::is_directory(out_dir), out, ": exists and is not a folder");
+  // Read and check everything first: a merge that fails leaves no trace.
+  MergePlan plan = plan_merge(inputs, out_dir);
+
+  const bool made_out = !fs::exists(out_dir);
+  std::vector<fs::path> made_files;
+  try {
+    fs::create_directories(out_dir);
+    // Holding OUT's row file open locks it against a sweep writing there now;
+    // its rows must still be the ones planned with.
+    const bool had_rows = fs::exists(out_dir / kEpisodesFile);
+    RowAppender lock((out_dir / kEpisodesFile).string());
+    if (!had_rows) made_files.push_back(out_dir / kEpisodesFile);
+    const std::size_t own = lock.existing().rows.size();
+    VOMCTS_CHECK(had_rows || own == 0, (out_dir / kEpisodesFile).string(),
+                 ": appeared while merging (a sweep writing there?)");
+    for (const auto& [from, to] : plan.record_copies) {
+      if (!fs::exists(to)) made_files.push_back(to);
+      fs::create_directories(to.parent_path());
+      fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    }
+    std::string text;
+    for (const nlohmann::json& r : plan.rows) text += r.dump() + "\n";
+    write_file_atomically((out_dir / kEpisodesFile).string(), text);
+    if (!plan.info.empty()) write_file_atomically((out_dir / kSweepInfoFile).string(), plan.info);
+  } catch (...) {
+    std::error_code ignored;
+    if (made_out) {
+      fs::remove_all(out_dir, ignored);
+    } else {
+      for (const fs::path& f : made_files) fs::remove(f, ignored);
+    }
+    throw;
+  }
+  plan.stats.rows = static_cast<int>(plan.rows.size());
+  return plan.stats;
 }
 
 }  // namespace vomcts

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/record.hpp"
 #include "sweep/merge.hpp"
 #include "sweep/summary.hpp"
@@ -138,6 +141,57 @@ TEST(SweepRunner, TwoShardsMergedEqualTheUnshardedRun) {
   const MergeStats again = merge_runs({dir / "s1", dir / "s2", dir / "merged"}, dir / "merged");
   EXPECT_EQ(again.rows, 12);
   EXPECT_EQ(again.duplicates, 12);
+}
+
+/// Every file below `dir`, with its bytes: what a failed merge must not change.
+std::map<std::string, std::string> tree_of(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  if (!std::filesystem::exists(dir)) return files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    files[e.path().string()] = e.is_regular_file() ? read_text_file(e.path().string()) : "(dir)";
+  return files;
+}
+
+TEST(SweepMerge, AFailedMergeLeavesNoTrace) {
+  ScratchDir dir("merge_fail");
+  std::filesystem::create_directories(dir / "a/records");
+  std::filesystem::create_directories(dir / "b");
+  test::write_text(dir / "a/episodes.jsonl",
+                   "{\"key\":\"s/p/-/1\",\"config\":\"c1\",\"record\":\"records/one.json\"}\n");
+  test::write_text(dir / "a/records/one.json", "{}");
+  test::write_text(dir / "a/sweep.json", "{\"name\":\"x\"}");
+  auto expect_fails_untouched = [&](const std::vector<std::string>& inputs, const std::string& out,
+                                    const std::string& says) {
+    const auto before = tree_of(out);
+    try {
+      merge_runs(inputs, out);
+      FAIL() << "expected an error saying " << says;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(tree_of(out), before) << says;
+  };
+  // A bad line in the middle of an input (not a torn tail).
+  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/2\"}\nnot json\n{\"key\":\"s/p/-/3\"}\n");
+  expect_fails_untouched({dir / "a", dir / "b"}, dir / "new1", "b/episodes.jsonl:2");
+  EXPECT_FALSE(std::filesystem::exists(dir / "new1"));
+  // Folders of different specs.
+  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/2\"}\n");
+  test::write_text(dir / "b/sweep.json", "{\"name\":\"y\"}");
+  expect_fails_untouched({dir / "a", dir / "b"}, dir / "new2", "differs from the other folders");
+  EXPECT_FALSE(std::filesystem::exists(dir / "new2"));
+  // The same cell with other settings, into an OUT that already holds rows:
+  // OUT keeps its bytes and gains no record file.
+  std::filesystem::remove(dir / "b/sweep.json");
+  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/1\",\"config\":\"c2\"}\n");
+  ASSERT_NO_THROW(merge_runs({dir / "b"}, dir / "out"));
+  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/9\"}\n");
+  expect_fails_untouched({dir / "b", dir / "a"}, dir / "out", "other settings");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/records/one.json"));
+  // A row whose record file is missing.
+  std::filesystem::remove(dir / "a/records/one.json");
+  expect_fails_untouched({dir / "a"}, dir / "new3", "records/one.json not found");
+  EXPECT_FALSE(std::filesystem::exists(dir / "new3"));
 }
 
 TEST(SweepRunner, RefusesToResumeACellRunWithOtherSettings) {

@@ -170,9 +170,25 @@ TEST(CliInputs, UnreadableFile) {
       GTEST_SKIP() << "running as root and setpriv cannot drop CAP_DAC_OVERRIDE here: "
                       "an unreadable file cannot be made";
   }
-  for (const std::string cmd : {"check", "run", "test"})
-    expect_one_line_error(run_vomcts(std::string(cmd) + " " + file, prefix), cmd,
-                          file + ": cannot read: Permission denied");
+  // Commands that take a folder (merge, report) meet the unreadable file as
+  // the folder's episodes.jsonl.
+  const std::filesystem::path folder = dir / "sweep_folder";
+  std::filesystem::create_directories(folder);
+  const std::string rows = dir.write("sweep_folder/episodes.jsonl", "{\"key\":\"a\"}\n");
+  std::filesystem::permissions(rows, std::filesystem::perms::none);
+  TempDir out("cli_unreadable_out");
+  for (const std::string& cmd : subcommands()) {
+    ASSERT_TRUE(kCommands.count(cmd)) << cmd;
+    const Use& use = kCommands.at(cmd);
+    if (use.input == Input::none) continue;
+    const bool takes_folder = cmd == "merge" || cmd == "report";
+    std::string extra = use.extra;
+    if (const auto at = extra.find("OUT"); at != std::string::npos) extra.replace(at, 3, out.path().string());
+    const std::string input = takes_folder ? folder.string() : file;
+    expect_one_line_error(run_vomcts(cmd + " " + input + " " + extra, prefix), cmd,
+                          (takes_folder ? rows : file) + ": cannot read: Permission denied");
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(out.path())) << "a failed command left output behind";
 }
 
 TEST(CliInputs, HugeAndMalformedNumbersInOptions) {
