@@ -124,7 +124,7 @@ bool is_hash_text(const std::string& s) {
 std::vector<Expectation> read_case(const YamlReader& r, const YAML::Node& n,
                                    const std::string& field, std::uint64_t default_seed) {
   r.check_keys(n, field, {"name", "planner", "params", "seed", "seeds", "outcome", "collision",
-                          "no_collision_while_moving", "steps", "min_clearance",
+                          "no_collision_while_moving", "steps", "path_length", "min_clearance",
                           "discounted_return", "contacts", "contacts_missed_by_step_end",
                           "warnings", "hash"});
   Expectation e;
@@ -188,6 +188,7 @@ std::vector<Expectation> read_case(const YamlReader& r, const YAML::Node& n,
   }
   e.no_collision_while_moving = r.boolean(n, "no_collision_while_moving", field, false);
   e.steps = optional_range(r, n, "steps", field, true);
+  e.path_length = optional_range(r, n, "path_length", field, false);
   e.min_clearance = optional_range(r, n, "min_clearance", field, false);
   e.discounted_return = optional_range(r, n, "discounted_return", field, false);
   e.contacts = optional_range(r, n, "contacts", field, true);
@@ -325,6 +326,7 @@ CheckResult check_expectation(const Expectation& e, const EpisodeRecord& record)
     if (first) fail("no_collision_while_moving: " + describe_contact(*first) + " while moving");
   }
   range("steps", e.steps, s.steps);
+  range("path_length", e.path_length, s.path_length);
   range("min_clearance", e.min_clearance, s.min_clearance);
   range("discounted_return", e.discounted_return, s.discounted_return);
   range("contacts", e.contacts, s.contacts);

@@ -56,6 +56,7 @@ struct Expectation {
   std::optional<CollisionExpectation> collision;
   bool no_collision_while_moving = false;  ///< no obstacle / interior-wall contact while the action's speed was not 0
   std::optional<Range> steps;
+  std::optional<Range> path_length;        ///< m, the robot's distance travelled
   std::optional<Range> min_clearance;      ///< m
   std::optional<Range> discounted_return;
   std::optional<Range> contacts;

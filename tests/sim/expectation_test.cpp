@@ -175,6 +175,18 @@ TEST(ExpectationCheck, EachDifferenceIsNamedWithExpectedAndActual) {
   EXPECT_FALSE(res.holds_except_hash());
 }
 
+TEST(ExpectationCheck, PathLengthTellsAMovingRobotFromAStandingOne) {
+  const EpisodeRecord moved = head_on("straight");
+  const EpisodeRecord stood = head_on("stop");
+  ASSERT_GT(moved.summary.path_length, 0.5);
+  ASSERT_EQ(stood.summary.path_length, 0.0);
+  const Expectation e = expect("  path_length: {at_least: 0.5}\n");
+  EXPECT_TRUE(check_expectation(e, moved).failures.empty());
+  const auto res = check_expectation(e, stood);
+  ASSERT_EQ(res.failures.size(), 1u);
+  EXPECT_EQ(res.failures[0], "path_length: expected >= 0.5, got 0");
+}
+
 TEST(ExpectationCheck, CollisionDetailsAreCheckedFieldByField) {
   const EpisodeRecord r = head_on("straight");
   const auto res = check_expectation(
