@@ -64,7 +64,7 @@ void integrate_positions(const Vec2& p0, double dt, const double* u, int n, std:
 ///                    + sum_w Qw s(kappa (dist(p_k, w) - r_R - margin)) ],
 /// s(x) = 1 / (1 + e^x), w_k = gamma^(k-1), v_k = w_k or 1, k = 1..N,
 /// g_jk = v_max,j min(k t_s, inflation_time) (how far obstacle j may have
-/// walked by then, up to the inflation time; 0 by default), and
+/// walked by then, up to the inflation time: 2 s by default), and
 /// |e|_eps = sqrt(|e|^2 + eps^2) - eps with eps = 1 cm, so the cost is smooth
 /// where the optimal trajectory parks on the goal.
 ///
