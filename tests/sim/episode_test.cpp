@@ -100,6 +100,45 @@ episode: {collision: step_end}
   EXPECT_EQ(rec.summary.outcome, Outcome::success);
 }
 
+// One step from (9.45, 5) along +x ends at (9.75, 5): the robot disc reaches
+// x = 10.05, past the right border, in both cases below.
+
+TEST(Termination, CollisionIsCheckedBeforeOutOfBoundsAtStepEnds) {
+  // The end point is 0.45 m from the obstacle (touching needs <= 0.5), the
+  // start 0.54 m: the step ends both colliding and out of the map. §1 order:
+  // a collision, rewarded -100 once, and the episode ends there.
+  const auto rec = run_fixed(R"(
+robot: {start: [9.45, 5.0], heading: 0.0, goal: [1, 1]}
+obstacles: [{id: 4, position: [9.75, 5.45], behaviour: static}]
+episode: {collision: step_end}
+)", {0.3, 0.0});
+  ASSERT_EQ(rec.summary.steps, 1);
+  const Vec2 end = rec.steps.back().robot.position;
+  EXPECT_NEAR(end.x(), 9.75, 1e-12);
+  EXPECT_LE((end - Vec2(9.75, 5.45)).norm(), 0.5);
+  EXPECT_GT(end.x() + 0.3, 10.0);  // out of the map as well
+  EXPECT_EQ(rec.summary.outcome, Outcome::collision);
+  EXPECT_EQ(rec.steps.back().reward, -100.0);
+  EXPECT_EQ(rec.summary.discounted_return, -100.0);
+  ASSERT_TRUE(rec.summary.collision);
+  EXPECT_EQ(rec.summary.collision->body_id, 4);
+  EXPECT_FALSE(rec.summary.collision->border_wall);
+}
+
+TEST(Termination, GoalIsCheckedBeforeOutOfBoundsAtStepEnds) {
+  // The goal (9.9, 5) lies inside the map but closer to the border than the
+  // robot's radius: the end point is 0.15 m from it and the disc is out.
+  const auto rec = run_fixed(R"(
+robot: {start: [9.45, 5.0], heading: 0.0, goal: [9.9, 5.0]}
+episode: {collision: step_end}
+)", {0.3, 0.0});
+  ASSERT_EQ(rec.summary.steps, 1);
+  EXPECT_GT(rec.steps.back().robot.position.x() + 0.3, 10.0);
+  EXPECT_EQ(rec.summary.outcome, Outcome::success);
+  EXPECT_EQ(rec.steps.back().reward, 100.0);
+  EXPECT_EQ(rec.summary.discounted_return, 100.0);
+}
+
 TEST(Termination, TimeoutAfterMaxSteps) {
   const auto rec = run_fixed("episode: {max_steps: 5}\n", {0.0, 0.0});
   EXPECT_EQ(rec.summary.outcome, Outcome::timeout);
