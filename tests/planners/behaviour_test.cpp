@@ -15,6 +15,7 @@
 #include "planners/registry.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
+#include "tests/sim/paper_files.hpp"
 
 namespace vomcts {
 namespace {
@@ -116,24 +117,14 @@ Scenario scenario(const std::string& file) {
   return load_scenario(std::string(VOMCTS_SOURCE_DIR) + "/scenarios/" + file);
 }
 
-/// The reference's obstacle files: ../shared beside the checkout (main), or
-/// two levels up from a worktree under wt/.
-std::string paper_obstacles_dir() {
-  for (const char* up : {"/../shared/paper/obstacles", "/../../shared/paper/obstacles"}) {
-    const std::string dir = std::string(VOMCTS_SOURCE_DIR) + up;
-    if (std::filesystem::exists(dir + "/obs_00.csv")) return dir;
-  }
-  return "";
-}
-
-/// The reference's obstacle files as playback scenarios with step-end collisions.
-std::vector<Scenario> reference_playbacks() {
-  const std::string dir = paper_obstacles_dir();
+/// The reference's obstacle files found in `dir` (test::paper_obstacles_dir())
+/// as playback scenarios with step-end collisions; files missing from it are
+/// left out, for the caller to count.
+std::vector<Scenario> reference_playbacks(const std::string& dir) {
   std::vector<Scenario> scenarios;
-  if (dir.empty()) return scenarios;
   for (int i = 0; i < 20; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "obs_%02d.csv", i);
+    const std::string name = test::paper_obstacles_file(i);
+    if (!std::filesystem::exists(dir + "/" + name)) continue;
     scenarios.push_back(parse_scenario(
         "name: playback\n"
         "map: {width: 10, height: 10}\n"
@@ -196,8 +187,10 @@ TEST(Behaviour, PaperDomainMctsVoTreeReachesTheGoalSafely) {
 }
 
 TEST(Behaviour, ReferenceObstacleMotionMctsVoTreeAtM10) {
-  const std::vector<Scenario> scenarios = reference_playbacks();
-  ASSERT_EQ(scenarios.size(), 20u) << "the reference's obstacle files are missing";
+  const std::string dir = test::paper_obstacles_dir();
+  if (dir.empty()) GTEST_SKIP() << test::paper_obstacles_missing();
+  const std::vector<Scenario> scenarios = reference_playbacks(dir);
+  ASSERT_EQ(scenarios.size(), 20u) << "obs_00..obs_19.csv are not all in " << dir;
   const std::vector<const Scenario*> all = pointers(scenarios);
   const Tally t = run_all(all, "mcts_vo_tree", {"simulations=10"}, 1);
   report("playback_mcts_vo_tree_m10", t);
@@ -221,8 +214,10 @@ TEST(Behaviour, PaperDomainEscapeMovesOnlyWhenNothingIsSafe) {
 }
 
 TEST(Behaviour, ReferenceObstacleMotionEscapeCollidesLessThanStop) {
-  const std::vector<Scenario> scenarios = reference_playbacks();
-  ASSERT_EQ(scenarios.size(), 20u) << "the reference's obstacle files are missing";
+  const std::string dir = test::paper_obstacles_dir();
+  if (dir.empty()) GTEST_SKIP() << test::paper_obstacles_missing();
+  const std::vector<Scenario> scenarios = reference_playbacks(dir);
+  ASSERT_EQ(scenarios.size(), 20u) << "obs_00..obs_19.csv are not all in " << dir;
   const std::vector<const Scenario*> all = pointers(scenarios);
   // Observed (docs/planners.md, "When nothing is safe"): mcts_vo_tree m 10
   // 16 success / 4 collisions with stop, 19 / 1 with escape; vo_planner

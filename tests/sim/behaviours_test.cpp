@@ -11,11 +11,10 @@
 #include <sstream>
 
 #include "sim/world.hpp"
+#include "tests/sim/paper_files.hpp"
 
 namespace vomcts {
 namespace {
-
-const std::string kPaperDir = std::string(VOMCTS_SOURCE_DIR) + "/../shared/paper/obstacles";
 
 TEST(Intention, ActiveObstacleCountsMatchTheReference) {
   // REFERENCE.md §2: mean active obstacles over 100 runs of the code: 38 at
@@ -62,8 +61,10 @@ TEST(Intention, SpeedsNeverExceedMaxSpeedAndStayInMap) {
 }
 
 TEST(Playback, ReproducesTheReferenceTrajectoriesExactly) {
-  const std::string csv = kPaperDir + "/obs_00.csv";
-  if (!std::filesystem::exists(csv)) GTEST_SKIP() << csv << " not found (shared/ beside the project)";
+  const std::string dir = test::paper_obstacles_dir();
+  if (dir.empty()) GTEST_SKIP() << test::paper_obstacles_missing();
+  const std::string csv = dir + "/" + test::paper_obstacles_file(0);
+  ASSERT_TRUE(std::filesystem::exists(csv)) << csv << " missing from a paper folder that exists";
   std::map<int, std::map<int, std::pair<double, double>>> rows;  // step -> id -> (x, y)
   {
     std::ifstream in(csv);
