@@ -172,7 +172,7 @@ TEST(Behaviour, StaticObstaclesPlainMctsCollides) {
   const Scenario s = scenario("static.yaml");
   const Tally t = run_all({&s}, "mcts", {"simulations=10"}, 100);
   report("static_mcts_m10", t);
-  EXPECT_GE(t.collision + t.out_of_bounds, 2);
+  EXPECT_GE(t.collision, 2);
 }
 
 TEST(Behaviour, PaperDomainMctsVoTreeReachesTheGoalSafely) {
