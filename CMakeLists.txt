@@ -24,6 +24,9 @@ endif()
 if(VOMCTS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Lets a test run a smaller sample of a pure-arithmetic sweep under the
+  # sanitizers (same code paths, a tenth of the repetitions).
+  add_compile_definitions(VOMCTS_SANITIZED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

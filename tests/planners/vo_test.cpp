@@ -120,7 +120,13 @@ void check_against_oracle(VoGeometry geometry, std::uint64_t seed) {
   Rng rng(derive_seed(seed, "vo_oracle"));
   SafeSetBuilder builder;
   std::vector<AngleInterval> safe;
+#ifdef VOMCTS_SANITIZED
+  // ASan + UBSan see the same code paths in a tenth of the configurations
+  // (the full sweep took ~230 s there); the normal build runs all 10,000.
+  const int configs = 1000;
+#else
   const int configs = 10000;
+#endif
   const int samples = 3600;
   const double flip_tolerance = 1e-7;  // rad: the oracle itself changes answer this close
   int constrained_count = 0, empty_count = 0, mismatches = 0;
