@@ -131,8 +131,18 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
   hash_episode_state(hash, -1, record.initial_robot, record.initial_obstacles);
 
   planner.reset();
+  // The summary as of the steps so far, so an observer sees a consistent record.
+  double planning_total = 0.0;
+  const auto settle_summary = [&] {
+    sum.mean_planning_time = sum.steps > 0 ? planning_total / sum.steps : 0.0;
+    sum.hash = hash.value();
+  };
+  if (options.on_step) {
+    settle_summary();
+    options.on_step(record, nullptr);
+  }
   Vec2 previous_position = record.initial_robot.position;
-  double discount = 1.0, planning_total = 0.0;
+  double discount = 1.0;
   for (int k = 0; k < max_steps; ++k) {
     StepRecord st;
     st.step = k;
@@ -177,10 +187,13 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
     if (event == StepEvent::goal) sum.outcome = Outcome::success;
     if (event == StepEvent::collision) sum.outcome = Outcome::collision;
     if (event == StepEvent::out_of_bounds) sum.outcome = Outcome::out_of_bounds;
+    if (options.on_step) {
+      settle_summary();
+      options.on_step(record, options.keep_steps ? &record.steps.back() : &st);
+    }
     if (event != StepEvent::none) break;
   }
-  sum.mean_planning_time = sum.steps > 0 ? planning_total / sum.steps : 0.0;
-  sum.hash = hash.value();
+  settle_summary();
   return record;
 }
 

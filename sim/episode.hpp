@@ -2,6 +2,7 @@
 // The episode loop: snapshot -> planner -> action -> world step (contacts) ->
 // reward -> termination, recorded step by step.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,12 +13,20 @@
 
 namespace vomcts {
 
+/// Called by run_episode once with the initial state (`step` null, no steps
+/// yet) and then after each step is recorded (`step` is that step, also when
+/// keep_steps is false and `record.steps` stays empty). `record.summary` is
+/// the summary so far (outcome set on the last step's call). For drawing or
+/// watching an episode as it runs; it must not change the episode.
+using StepObserver = std::function<void(const EpisodeRecord& record, const StepRecord* step)>;
+
 struct RunOptions {
   std::string planner_name;        ///< for the record header
   Params planner_params;           ///< for the record header
   std::uint64_t seed = 1;          ///< episode seed: obstacles, placement and planner streams
   int max_steps = 0;               ///< 0: the scenario's
   bool keep_steps = true;          ///< false: summary only (sweeps), hash still computed
+  StepObserver on_step;            ///< optional, see StepObserver
 };
 
 /// Runs one episode of `scenario` with `planner` (reset() first).
