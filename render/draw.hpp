@@ -4,8 +4,9 @@
 // colours only. Shapes are tessellated here into pixel-space triangles, so a
 // backend implements just `clear` and `fill_triangles`.
 //
-// Anti-aliasing is deliberately absent: every pixel of a frame is exactly one
-// of the colours drawn, which keeps GIF palettes exact and pixel tests sharp.
+// Anti-aliasing is deliberately absent here: every pixel is exactly one of the
+// colours drawn, which keeps GIF palettes exact and pixel tests sharp. A
+// backend may supersample (OsmesaCanvas) when smooth edges are asked for.
 #include <cstdint>
 #include <span>
 #include <string>

@@ -11,11 +11,16 @@ namespace vomcts::render {
 class OsmesaCanvas final : public Draw {
  public:
   /// Creates the context; throws vomcts::Error when OSMesa cannot.
-  OsmesaCanvas(int width_px, int height_px);
+  /// `supersample` > 1 anti-aliases: the scene is rasterised at that many
+  /// times the size per axis (same pixel coordinates, a larger viewport) and
+  /// read() averages each supersample x supersample block into one pixel.
+  /// 1 (the default) draws only the exact colours given.
+  OsmesaCanvas(int width_px, int height_px, int supersample = 1);
   ~OsmesaCanvas() override;
 
   /// The pixels drawn so far, top row first (flushes and finishes pending GL
-  /// work), into `out`, reusing its storage.
+  /// work), into `out`, reusing its storage; width() x height() px whatever
+  /// the supersampling.
   void read(Image& out);
   Image read() {
     Image out;
