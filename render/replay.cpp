@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -65,6 +66,12 @@ void check_options(const RenderOptions& o) {
                o.final_hold_cs, " cs outside 0..65535");
   VOMCTS_CHECK(o.obstacle_trail_steps >= 0, "render: obstacle trail length ",
                o.obstacle_trail_steps, " < 0");
+  VOMCTS_CHECK(o.antialias >= 1 && o.antialias <= 4, "render: --antialias ", o.antialias,
+               " outside 1..4");
+  VOMCTS_CHECK(o.width * o.antialias <= 8192 && o.height * o.antialias <= 8192,
+               "render: --antialias ", o.antialias, " at ", o.width, "x", o.height,
+               " px needs a ", o.width * o.antialias, "x", o.height * o.antialias,
+               " px buffer, over the 8192 px limit");
 }
 
 /// A number in the record's resolved scenario at `path`, when it is there.
@@ -97,12 +104,12 @@ SceneOptions scene_options(const EpisodeRecord& record, const RenderOptions& o) 
 struct ReplayRenderer::Impl {
   OsmesaCanvas canvas;
   Image image;
-  Impl(int w, int h) : canvas(w, h) {}
+  explicit Impl(const RenderOptions& o) : canvas(o.width, o.height, o.antialias) {}
 };
 
 ReplayRenderer::ReplayRenderer(const RenderOptions& options) : options_(options) {
   check_options(options_);
-  impl_ = std::make_unique<Impl>(options_.width, options_.height);
+  impl_ = std::make_unique<Impl>(options_);
 }
 
 ReplayRenderer::~ReplayRenderer() = default;
@@ -119,35 +126,100 @@ std::string frame_file_name(int frame) {
   return buf;
 }
 
-namespace {
+struct EpisodeFrames::Impl {
+  ReplayRenderer renderer;
+  std::optional<GifEncoder> gif;
+  bool keep_pngs = false;
+  std::vector<std::string> pngs;  ///< encoded frames, in order
+  std::string gif_bytes;
+  int drawn = 0;
+  bool finished = false;
 
-/// Renders every frame of `record` once, handing each to `gif` (when given)
-/// and writing it into `frames_dir` (when not empty).
-void render_episode(const EpisodeRecord& record, const RenderOptions& options, GifEncoder* gif,
-                    const std::string& frames_dir) {
-  namespace fs = std::filesystem;
-  if (!frames_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(frames_dir, ec);
-    VOMCTS_CHECK(!ec && fs::is_directory(frames_dir), frames_dir,
-                 ": cannot create the frames folder", ec ? ": " + ec.message() : std::string());
+  Impl(const RenderOptions& options, bool want_gif, bool want_pngs)
+      : renderer(options), keep_pngs(want_pngs) {
+    if (want_gif) gif.emplace(options.width, options.height);
   }
-  ReplayRenderer renderer(options);
-  const int n = frame_count(record);
-  for (int k = 0; k < n; ++k) {
+
+  void draw(const EpisodeRecord& record, int k, bool final) {
     const Image& image = renderer.frame(record, k);
-    if (gif) gif->add_frame(image, k + 1 == n ? options.final_hold_cs : options.frame_delay_cs);
-    if (!frames_dir.empty())
-      write_png(image, (fs::path(frames_dir) / frame_file_name(k)).string());
+    const RenderOptions& o = renderer.options();
+    if (gif) gif->add_frame(image, final ? o.final_hold_cs : o.frame_delay_cs);
+    if (keep_pngs) pngs.push_back(encode_png(image));
+    ++drawn;
+  }
+};
+
+EpisodeFrames::EpisodeFrames(const RenderOptions& options, bool gif, bool pngs)
+    : impl_(std::make_unique<Impl>(options, gif, pngs)) {}
+
+EpisodeFrames::~EpisodeFrames() = default;
+
+void EpisodeFrames::update(const EpisodeRecord& record) {
+  VOMCTS_CHECK(!impl_->finished, "render: frames added after the final frame");
+  // Frame k shows step k's decision, so it waits for step k.
+  const int ready = static_cast<int>(record.steps.size());
+  while (impl_->drawn < ready) impl_->draw(record, impl_->drawn, false);
+}
+
+StepObserver EpisodeFrames::observer() {
+  return [this](const EpisodeRecord& record, const StepRecord* step) {
+    if (!step) return;
+    VOMCTS_CHECK(!record.steps.empty() && &record.steps.back() == step,
+                 "render: drawing an episode as it runs needs its steps (RunOptions::keep_steps)");
+    update(record);
+  };
+}
+
+void EpisodeFrames::finish(const EpisodeRecord& record) {
+  update(record);
+  VOMCTS_CHECK(impl_->drawn == frame_count(record) - 1,
+               "render: the record has fewer steps than the frames drawn");
+  impl_->draw(record, impl_->drawn, true);
+  impl_->finished = true;
+  if (impl_->gif) impl_->gif_bytes = impl_->gif->finish();
+}
+
+int EpisodeFrames::frames_drawn() const { return impl_->drawn; }
+
+const std::string& EpisodeFrames::gif() const {
+  VOMCTS_CHECK(impl_->finished && impl_->gif, "render: no finished GIF");
+  return impl_->gif_bytes;
+}
+
+void EpisodeFrames::write(const std::string& gif_path, const std::string& frames_dir) const {
+  namespace fs = std::filesystem;
+  VOMCTS_CHECK(impl_->finished, "render: write() before finish()");
+  std::vector<fs::path> files, folders;  // written by this call; folders deepest first
+  try {
+    if (!frames_dir.empty()) {
+      VOMCTS_CHECK(impl_->keep_pngs, "render: the PNG frames were not kept");
+      std::vector<fs::path> missing;  // deepest first
+      for (fs::path p = fs::path(frames_dir); !p.empty() && !fs::exists(p); p = p.parent_path())
+        missing.push_back(p);
+      std::error_code ec;
+      fs::create_directories(frames_dir, ec);
+      folders = missing;
+      VOMCTS_CHECK(!ec && fs::is_directory(frames_dir), frames_dir,
+                   ": cannot create the frames folder", ec ? ": " + ec.message() : std::string());
+      for (std::size_t k = 0; k < impl_->pngs.size(); ++k) {
+        const fs::path file = fs::path(frames_dir) / frame_file_name(static_cast<int>(k));
+        write_file_atomically(file.string(), impl_->pngs[k]);
+        files.push_back(file);
+      }
+    }
+    if (!gif_path.empty()) write_file_atomically(gif_path, gif());
+  } catch (...) {
+    std::error_code ignored;
+    for (const fs::path& p : files) fs::remove(p, ignored);
+    for (const fs::path& p : folders) fs::remove(p, ignored);  // empty now, unless others wrote there
+    throw;
   }
 }
 
-}  // namespace
-
 std::string episode_gif(const EpisodeRecord& record, const RenderOptions& options) {
-  GifEncoder gif(options.width, options.height);
-  render_episode(record, options, &gif, "");
-  return gif.finish();
+  EpisodeFrames frames(options, true, false);
+  frames.finish(record);
+  return frames.gif();
 }
 
 void write_episode_gif(const EpisodeRecord& record, const RenderOptions& options,
@@ -162,13 +234,9 @@ void write_episode_frames(const EpisodeRecord& record, const RenderOptions& opti
 
 void write_episode_outputs(const EpisodeRecord& record, const RenderOptions& options,
                            const std::string& gif_path, const std::string& frames_dir) {
-  if (gif_path.empty()) {
-    render_episode(record, options, nullptr, frames_dir);
-    return;
-  }
-  GifEncoder gif(options.width, options.height);
-  render_episode(record, options, &gif, frames_dir);
-  write_file_atomically(gif_path, gif.finish());
+  EpisodeFrames frames(options, !gif_path.empty(), !frames_dir.empty());
+  frames.finish(record);
+  frames.write(gif_path, frames_dir);
 }
 
 void write_initial_png(const EpisodeRecord& record, const RenderOptions& options,

@@ -8,6 +8,7 @@
 
 #include "render/image.hpp"
 #include "render/scene.hpp"
+#include "sim/episode.hpp"
 #include "sim/record.hpp"
 
 namespace vomcts::render {
@@ -19,6 +20,11 @@ struct RenderOptions {
   int frame_delay_cs = 10;        ///< GIF: each step's frame, 1/100 s
   int final_hold_cs = 200;        ///< GIF: the final frame, 1/100 s
   int obstacle_trail_steps = 15;  ///< steps of trail with the trails overlay
+  /// Anti-aliasing as a supersampling factor per axis, 1..4: the scene is
+  /// drawn at that many times the size and each antialias x antialias block
+  /// averaged into one pixel. 1 (the default) is off: every pixel is one of
+  /// the colours drawn and GIF palettes stay exact.
+  int antialias = 1;
 };
 
 /// Parses "vo,tree,radii,trails,contacts" (any subset, any order; "all";
@@ -49,6 +55,48 @@ class ReplayRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The frames of one episode, drawn as its steps come in (what `vomcts run`
+/// does while the episode runs) or all at once from a finished record, kept
+/// in memory (the GIF encoded, each PNG frame encoded), and written only by
+/// write(): every file or none.
+///
+/// Frame k needs step k (its planner overlays), and the scene draws frame k
+/// from steps 0..k only, so frames drawn while the episode runs are the
+/// frames of the finished record, byte for byte.
+class EpisodeFrames {
+ public:
+  /// Keeps the GIF with `gif`, the PNG frames with `pngs`. Throws
+  /// vomcts::Error on bad options or when OSMesa cannot start, before
+  /// anything is drawn.
+  EpisodeFrames(const RenderOptions& options, bool gif, bool pngs);
+  ~EpisodeFrames();
+  EpisodeFrames(const EpisodeFrames&) = delete;
+  EpisodeFrames& operator=(const EpisodeFrames&) = delete;
+
+  /// Draws every frame `record`'s steps allow that is not drawn yet (frame k
+  /// once step k is there). `record` must be the same episode each call.
+  void update(const EpisodeRecord& record);
+  /// A RunOptions::on_step observer calling update() after each step. The
+  /// frames need the steps: it throws vomcts::Error when the episode runs
+  /// with keep_steps false.
+  StepObserver observer();
+  /// Draws the frames still missing and the final frame: the episode is over.
+  void finish(const EpisodeRecord& record);
+
+  int frames_drawn() const;
+  /// The whole GIF (after finish(), when kept).
+  const std::string& gif() const;
+  /// Writes the GIF to `gif_path` and the PNG frames into `frames_dir`
+  /// (created when missing) for the non-empty ones; after finish(). When a
+  /// write fails, removes the files (and folders) this call wrote, then
+  /// throws vomcts::Error naming the path.
+  void write(const std::string& gif_path, const std::string& frames_dir) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The episode as an animated GIF (one frame per step plus the end state,
 /// looping forever, the last frame held for final_hold_cs).
 std::string episode_gif(const EpisodeRecord& record, const RenderOptions& options);
@@ -58,8 +106,8 @@ void write_episode_gif(const EpisodeRecord& record, const RenderOptions& options
 void write_episode_frames(const EpisodeRecord& record, const RenderOptions& options,
                           const std::string& dir);
 /// Renders each frame once and writes the GIF (when `gif_path` is not empty)
-/// and the PNG frames (when `frames_dir` is not empty). The GIF is written
-/// after the last frame, so a failure leaves no GIF at all.
+/// and the PNG frames (when `frames_dir` is not empty), all after the last
+/// frame is drawn, so a failure leaves none of them (EpisodeFrames::write).
 void write_episode_outputs(const EpisodeRecord& record, const RenderOptions& options,
                            const std::string& gif_path, const std::string& frames_dir);
 /// Frame 0 (the initial state) as a PNG.

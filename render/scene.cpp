@@ -260,8 +260,10 @@ class SceneDrawer {
     if (auto it = r_.planner_params.find("simulations"); it != r_.planner_params.end())
       planner += " m=" + it->second;
     const int n = static_cast<int>(r_.steps.size());
-    std::string line1 = "step " + std::to_string(f_.index) + "/" + std::to_string(n) + "  t " +
-                        format("%.1f", f_.time) + " s  " + planner;
+    // No "of n": frame k is drawn from steps 0..k only, so `vomcts run` can
+    // draw it when step k completes and it is still the replay's frame k.
+    std::string line1 = "step " + std::to_string(f_.index) + "  t " + format("%.1f", f_.time) +
+                        " s  " + planner;
     std::string line2;
     if (n == 0) {
       // A scenario preview (vomcts render): name it instead of a planner.

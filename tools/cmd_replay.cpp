@@ -21,7 +21,8 @@ void add_replay_command(CLI::App& app, Action& chosen) {
   cmd->callback([&chosen, args] {
     chosen = [args] {
       VOMCTS_CHECK(args->render.wanted(), "replay: nothing to write: give --gif PATH and/or --frames DIR");
-      write_render_outputs(read_record(args->record), args->render);
+      RenderOutputs render(args->render);  // checks the output paths first
+      render.write(read_record(args->record));
       return 0;
     };
   });

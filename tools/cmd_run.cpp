@@ -1,4 +1,5 @@
 // `vomcts run SCENARIO`: one episode, a one-line summary, optionally a record.
+#include <filesystem>
 #include <iostream>
 
 #include "planners/registry.hpp"
@@ -40,14 +41,26 @@ void add_run_command(CLI::App& app, Action& chosen) {
       const Scenario scenario = load_scenario(args.scenario);
       const PlannerChoice choice = choose_planner(scenario, args.planner, args.sets);
       auto planner = make_planner(choice.name, choice.params);
+      // Every output path is checked before the episode runs: a bad one
+      // costs no episode and leaves no file.
+      if (!args.out.empty()) check_output_file("--out", args.out);
+      RenderOutputs render(args.render);
       RunOptions options;
       options.planner_name = choice.name;
       options.planner_params = choice.params;
       options.seed = args.seed_given ? args.seed : scenario.episode.seed;
       options.max_steps = args.max_steps;
+      options.on_step = render.observer();  // each frame drawn as its step completes
       const EpisodeRecord record = run_episode(scenario, *planner, options);
       if (!args.out.empty()) write_record(record, args.out);
-      write_render_outputs(record, args.render);
+      try {
+        render.write(record);
+      } catch (...) {
+        // No partial output: the record goes too when the pictures fail.
+        std::error_code ignored;
+        if (!args.out.empty()) std::filesystem::remove(args.out, ignored);
+        throw;
+      }
       std::cout << one_line_summary(record) << "\n";
       return 0;
     };

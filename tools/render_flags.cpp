@@ -43,6 +43,7 @@ render::RenderOptions options_of(const RenderFlags& flags) {
   o.overlays = render::parse_overlays(flags.overlay);
   o.frame_delay_cs = flags.delay_cs;
   o.final_hold_cs = flags.hold_cs;
+  o.antialias = flags.antialias;
   return o;
 }
 #endif
@@ -79,19 +80,55 @@ void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs) {
   cmd.add_option("--hold", flags.hold_cs, "GIF time of the final frame, 1/100 s")
       ->capture_default_str()
       ->transform(decimal_in(0, 65535));
+  cmd.add_option("--antialias", flags.antialias,
+                 "Anti-aliasing: draw at N times the size and average N x N blocks "
+                 "(1 = off: exact palette colours)")
+      ->type_name("N")
+      ->capture_default_str()
+      ->transform(decimal_in(1, 4));
 }
 
-void write_render_outputs(const EpisodeRecord& record, const RenderFlags& flags) {
+struct RenderOutputs::Impl {
+  RenderFlags flags;
+#ifdef VOMCTS_HAVE_RENDER
+  std::unique_ptr<render::EpisodeFrames> frames;
+#endif
+};
+
+RenderOutputs::RenderOutputs(const RenderFlags& flags) : impl_(std::make_unique<Impl>()) {
+  impl_->flags = flags;
   if (!flags.wanted()) return;
 #ifdef VOMCTS_HAVE_RENDER
-  render::write_episode_outputs(record, options_of(flags), flags.gif, flags.frames);
-  const int frames = render::frame_count(record);
+  if (!flags.gif.empty()) check_output_file("--gif", flags.gif);
+  if (!flags.frames.empty()) check_output_folder("--frames", flags.frames);
+  impl_->frames = std::make_unique<render::EpisodeFrames>(options_of(flags), !flags.gif.empty(),
+                                                          !flags.frames.empty());
+#else
+  no_renderer();
+#endif
+}
+
+RenderOutputs::~RenderOutputs() = default;
+
+StepObserver RenderOutputs::observer() {
+#ifdef VOMCTS_HAVE_RENDER
+  if (impl_->frames) return impl_->frames->observer();
+#endif
+  return {};
+}
+
+void RenderOutputs::write(const EpisodeRecord& record) {
+#ifdef VOMCTS_HAVE_RENDER
+  if (!impl_->frames) return;
+  const RenderFlags& flags = impl_->flags;
+  impl_->frames->finish(record);
+  impl_->frames->write(flags.gif, flags.frames);
+  const int frames = impl_->frames->frames_drawn();
   if (!flags.gif.empty()) std::cout << "wrote " << flags.gif << " (" << frames << " frames)\n";
   if (!flags.frames.empty())
     std::cout << "wrote " << frames << " frames to " << flags.frames << "\n";
 #else
   (void)record;
-  no_renderer();
 #endif
 }
 

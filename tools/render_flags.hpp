@@ -4,8 +4,10 @@
 // the picture's size and timing. Bad values fail while parsing, before any
 // episode is run.
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 
+#include "sim/episode.hpp"
 #include "sim/record.hpp"
 
 namespace vomcts::cli {
@@ -17,18 +19,40 @@ struct RenderFlags {
   std::string size = "640x640";  ///< --size WxH, px
   int delay_cs = 10;       ///< --delay: per-step frame time, 1/100 s
   int hold_cs = 200;       ///< --hold: final frame time, 1/100 s
+  int antialias = 1;       ///< --antialias: supersampling factor, 1 = off
 
   bool wanted() const { return !gif.empty() || !frames.empty(); }
 };
 
-/// Adds --overlay, --size, --delay and --hold to `cmd`; with `outputs`,
-/// also --gif and --frames.
+/// Adds --overlay, --size, --delay, --hold and --antialias to `cmd`; with
+/// `outputs`, also --gif and --frames.
 void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs = true);
 
-/// Writes the GIF and frames the flags ask for (nothing when none); prints
-/// one line per file. Throws vomcts::Error (also when vomcts was built
-/// without the renderer and output was asked for).
-void write_render_outputs(const EpisodeRecord& record, const RenderFlags& flags);
+/// The GIF and frames the flags ask for, drawn while an episode runs
+/// (`vomcts run`) or from a whole record (`vomcts replay`), and written at
+/// the end, all or none.
+class RenderOutputs {
+ public:
+  /// Checks the options and the output paths before anything runs. Throws
+  /// vomcts::Error (also when output is asked for and vomcts was built
+  /// without the renderer).
+  explicit RenderOutputs(const RenderFlags& flags);
+  ~RenderOutputs();
+  RenderOutputs(const RenderOutputs&) = delete;
+  RenderOutputs& operator=(const RenderOutputs&) = delete;
+
+  /// Draws each frame as its step completes (RunOptions::on_step); empty
+  /// when no output is wanted.
+  StepObserver observer();
+  /// Draws what is left of `record` (the final frame at least), writes the
+  /// files and prints one line per output. A failure leaves none of them.
+  void write(const EpisodeRecord& record);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 
 /// Writes frame 0 of `record` (its initial state) as a PNG.
 void write_render_png(const EpisodeRecord& record, const RenderFlags& flags,

@@ -1,6 +1,9 @@
 #include "tools/run_setup.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "core/params.hpp"
@@ -51,6 +54,46 @@ CLI::Validator decimal_in(std::int64_t lo, std::int64_t hi) {
         return detail::concat("'", text, "' is not a decimal integer in [", lo, ", ", hi, "]");
       },
       detail::concat("INT in [", lo, ", ", hi, "]"));
+}
+
+namespace {
+
+/// `folder` (or, with `nearest`, its nearest existing ancestor) must be an
+/// existing, writable folder.
+void check_writable_folder(const std::string& flag, const std::string& path,
+                           std::filesystem::path folder, bool nearest) {
+  namespace fs = std::filesystem;
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  while (nearest && !fs::exists(folder, ec)) {
+    fs::path up = folder.parent_path();
+    if (up.empty()) up = ".";
+    if (up == folder) break;
+    folder = up;
+  }
+  VOMCTS_CHECK(fs::exists(folder, ec), flag, " ", path, ": cannot write: folder ",
+               folder.string(), " does not exist");
+  VOMCTS_CHECK(fs::is_directory(folder, ec), flag, " ", path, ": cannot write: ", folder.string(),
+               " is not a folder");
+  VOMCTS_CHECK(::access(folder.c_str(), W_OK) == 0, flag, " ", path, ": cannot write: folder ",
+               folder.string(), " is not writable");
+}
+
+}  // namespace
+
+void check_output_file(const std::string& flag, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  VOMCTS_CHECK(!fs::is_directory(path, ec), flag, " ", path, ": cannot write: it is a folder");
+  check_writable_folder(flag, path, fs::path(path).parent_path(), false);
+}
+
+void check_output_folder(const std::string& flag, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  VOMCTS_CHECK(!fs::exists(path, ec) || fs::is_directory(path, ec), flag, " ", path,
+               ": cannot write: it exists and is not a folder");
+  check_writable_folder(flag, path, fs::path(path), true);
 }
 
 std::string one_line(const std::string& text) {

@@ -37,6 +37,16 @@ CLI::Validator decimal_in(std::int64_t lo, std::int64_t hi);
 /// and very long text is cut (an error quoting a megabyte of input).
 std::string one_line(const std::string& text);
 
+/// Fails (vomcts::Error naming `flag` and the path) unless `path` can be
+/// written as a file: its folder exists, is a folder and is writable, and
+/// `path` is not itself a folder. For checking every output before an
+/// episode runs, so a bad one costs nothing and leaves nothing.
+void check_output_file(const std::string& flag, const std::string& path);
+/// The same for a folder that is created when missing (with its parents):
+/// `path` is a folder or absent, and its nearest existing ancestor a
+/// writable folder.
+void check_output_folder(const std::string& flag, const std::string& path);
+
 /// Largest seed, as in scenario files (episode.seed, expect.seed).
 inline constexpr std::int64_t kMaxSeed = std::int64_t{1} << 62;
 
