@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
-#include <regex>
+#include <cctype>
 #include <set>
 
 #include "core/error.hpp"
@@ -34,26 +34,71 @@ std::string absolute_for_scenario(const std::string& path) {
 
 /// Names that go into keys and file names: no separators, no spaces.
 bool is_plain_name(const std::string& s) {
-  static const std::regex ok("[A-Za-z0-9_.+-]+");
-  return std::regex_match(s, ok);
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '_' || c == '.' || c == '+' || c == '-';
+  });
 }
 
-/// "{seed}" or "{seed:0N}" (zero-padded to N digits) replaced by `seed`.
-std::string expand_seed(const std::string& pattern, std::uint64_t seed) {
-  static const std::regex field(R"(\{seed(?::0?([0-9]+))?\})");
-  std::string out;
-  auto it = std::sregex_iterator(pattern.begin(), pattern.end(), field);
-  std::size_t last = 0;
-  for (; it != std::sregex_iterator(); ++it) {
-    const std::smatch& m = *it;
-    out += pattern.substr(last, static_cast<std::size_t>(m.position()) - last);
-    std::string digits = std::to_string(seed);
-    if (m[1].matched) {
-      const std::size_t width = std::stoul(m[1].str());
-      if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+/// One "{seed...}" field of a playback file pattern: "{seed}", or "{seed:0N}"
+/// / "{seed:N}" (zero-padded to N digits, 1 <= N <= 20). `ok` is false for a
+/// field that starts "{seed" but is none of those. (Hand-parsed: std::regex
+/// trips gcc's -Wmaybe-uninitialized in the sanitizer build.)
+struct SeedField {
+  std::size_t pos = 0;  ///< where "{seed" starts
+  std::size_t len = 0;  ///< characters the field spans (5 when malformed)
+  int width = 0;        ///< 0: no padding
+  bool ok = false;
+};
+
+std::optional<SeedField> next_seed_field(const std::string& p, std::size_t from) {
+  const std::size_t at = p.find("{seed", from);
+  if (at == std::string::npos) return std::nullopt;
+  SeedField f;
+  f.pos = at;
+  f.len = 5;
+  std::size_t i = at + 5;
+  if (i < p.size() && p[i] == '}') {
+    f.len = i + 1 - at;
+    f.ok = true;
+  } else if (i < p.size() && p[i] == ':') {
+    ++i;
+    if (i + 1 < p.size() && p[i] == '0' && std::isdigit(static_cast<unsigned char>(p[i + 1]))) ++i;
+    const std::size_t digits = i;
+    int width = 0;
+    while (i < p.size() && i - digits < 3 && std::isdigit(static_cast<unsigned char>(p[i])))
+      width = 10 * width + (p[i++] - '0');
+    if (i > digits && i < p.size() && p[i] == '}' && width >= 1 && width <= 20) {
+      f.len = i + 1 - at;
+      f.width = width;
+      f.ok = true;
     }
-    out += digits;
-    last = static_cast<std::size_t>(m.position() + m.length());
+  }
+  return f;
+}
+
+/// Why `pattern` is not a valid playback pattern, or "" when it is.
+std::string seed_pattern_error(const std::string& pattern) {
+  bool any = false;
+  for (auto f = next_seed_field(pattern, 0); f; f = next_seed_field(pattern, f->pos + f->len)) {
+    if (!f->ok)
+      return detail::concat("malformed field at character ", f->pos + 1,
+                            ": expected {seed} or {seed:0N} with N from 1 to 20");
+    any = true;
+  }
+  return any ? "" : "the file pattern needs {seed} (or {seed:02}): one obstacle file per seed";
+}
+
+/// Every "{seed}" / "{seed:0N}" of a checked pattern replaced by `seed`.
+std::string expand_seed(const std::string& pattern, std::uint64_t seed) {
+  std::string out;
+  std::size_t last = 0;
+  for (auto f = next_seed_field(pattern, 0); f; f = next_seed_field(pattern, f->pos + f->len)) {
+    if (!f->ok) continue;  // seed_pattern_error() refused it at load time
+    std::string digits = std::to_string(seed);
+    if (digits.size() < static_cast<std::size_t>(f->width))
+      digits.insert(0, static_cast<std::size_t>(f->width) - digits.size(), '0');
+    out += pattern.substr(last, f->pos - last) + digits;
+    last = f->pos + f->len;
   }
   return out + pattern.substr(last);
 }
@@ -324,9 +369,8 @@ class SpecLoader {
     }
     if (m["playback"].IsDefined()) {
       const std::string pattern = r_.text(m["playback"], field + ".playback");
-      if (pattern.find("{seed") == std::string::npos)
-        r_.fail(m["playback"], field + ".playback",
-                "the file pattern needs {seed} (or {seed:02}): one obstacle file per seed");
+      if (const std::string why = seed_pattern_error(pattern); !why.empty())
+        r_.fail(m["playback"], field + ".playback", why);
       e.playback = resolve(base_, pattern);
     }
     e.skip_missing = r_.choice(m, "if_missing", field, "error", {"error", "skip"}) == "skip";

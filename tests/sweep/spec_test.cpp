@@ -161,6 +161,40 @@ TEST(SweepSpec, PlaybackPathIsTheSpecsWhenScenarioAndSpecLiveApartAndTheSpecPath
   EXPECT_EQ(relative.cells[0].config, absolute.cells[0].config);
 }
 
+TEST(SweepSpec, PlaybackPatternsPadTheSeedAndRefuseMalformedFields) {
+  test::ScratchDir dir("seed_patterns");
+  test::write_text(dir / "a_7.csv", "step,id,x,y\n0,0,5,5\n");
+  test::write_text(dir / "b_007.csv", "step,id,x,y\n0,0,6,6\n0,1,3,3\n");
+  auto spec = [](const std::string& a, const std::string& b) {
+    return "scenarios:\n  - {name: a, file: " + paper_scenario() + ", playback: '" + a +
+           "'}\n  - {name: b, file: " + paper_scenario() + ", playback: '" + b +
+           "'}\nseeds: [7]\nplanners: [stop]\n";
+  };
+  const Sweep s = parse_sweep(spec("a_{seed}.csv", "b_{seed:03}.csv"), "spec.yaml", dir.path().string());
+  ASSERT_EQ(s.cells.size(), 2u);
+  EXPECT_EQ(s.cells[0].world->obstacles.size(), 1u);
+  EXPECT_EQ(s.cells[1].world->obstacles.size(), 2u);
+  EXPECT_EQ(parse_sweep(spec("a_{seed}.csv", "b_{seed:3}.csv"), "spec.yaml", dir.path().string())
+                .cells.size(),
+            2u);
+  // A width of 1e9 once meant a gigabyte of zeros; a field that is not one
+  // of the two forms is named, not left in the file name.
+  for (const char* bad : {"b_{seed:0999999999}.csv", "b_{seed:21}.csv", "b_{seed:x}.csv",
+                          "b_{seed.csv", "b_{seed}_{seed:}.csv", "b.csv"}) {
+    try {
+      parse_sweep(spec("a_{seed}.csv", bad), "spec.yaml", dir.path().string());
+      FAIL() << "expected an error for " << bad;
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("spec.yaml:3:"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("scenarios[1].playback"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(std::string(bad) == "b.csv" ? "needs {seed}" : "malformed field"),
+                std::string::npos)
+          << msg;
+    }
+  }
+}
+
 TEST(SweepSpec, ShardsPartitionTheCellsDeterministically) {
   const Sweep s = parse(test::tiny_spec());
   std::multiset<std::string> seen;
