@@ -1,6 +1,8 @@
 #include "tools/render_flags.hpp"
 
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
+#include <string>
 #include <iostream>
 
 #include "core/error.hpp"
@@ -13,25 +15,36 @@ namespace vomcts::cli {
 
 namespace {
 
-/// "640x480" -> (640, 480); throws vomcts::Error otherwise.
+/// "640x480" -> (640, 480); throws vomcts::Error otherwise. Digits only, so
+/// no sign, no octal and no sscanf overflow (undefined behaviour).
 std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra);
-  VOMCTS_CHECK(n == 3 && (x == 'x' || x == 'X') && w >= 64 && h >= 64 && w <= 8192 && h <= 8192,
-               "--size: '", text, "' is not WIDTHxHEIGHT with both in 64..8192 px");
+  const auto side = [](const std::string& digits) {
+    const bool plain = !digits.empty() && digits.size() <= 4 &&
+                       std::all_of(digits.begin(), digits.end(),
+                                   [](unsigned char c) { return std::isdigit(c) != 0; });
+    return plain ? std::stoi(digits) : -1;
+  };
+  const std::size_t x = text.find_first_of("xX");
+  const int w = x == std::string::npos ? -1 : side(text.substr(0, x));
+  const int h = x == std::string::npos ? -1 : side(text.substr(x + 1));
+  VOMCTS_CHECK(w >= 64 && h >= 64 && w <= 8192 && h <= 8192, "'", text,
+               "' is not WIDTHxHEIGHT with both in 64..8192 px");
   return {w, h};
 }
 
-/// A CLI11 check that runs `parse` and reports its vomcts::Error.
+/// A CLI11 check that runs `parse` and reports its vomcts::Error. CLI11
+/// prefixes the flag itself, so a message that already starts with it
+/// ("--overlay: ...", from the renderer) loses that prefix here.
 template <typename Parse>
-std::function<std::string(const std::string&)> validator(Parse parse) {
-  return [parse](const std::string& text) {
+std::function<std::string(const std::string&)> validator(const std::string& flag, Parse parse) {
+  return [flag, parse](const std::string& text) {
     try {
       parse(text);
       return std::string();
     } catch (const Error& e) {
-      return std::string(e.what());
+      std::string message = e.what();
+      if (message.rfind(flag + ": ", 0) == 0) message.erase(0, flag.size() + 2);
+      return message;
     }
   };
 }
@@ -66,14 +79,14 @@ void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs) {
   cmd.add_option("--overlay", flags.overlay,
                  "Overlays, comma-separated: vo, tree, radii, trails, contacts, all, none")
       ->type_name("LIST")
-      ->check(validator([](const std::string& s) { render::parse_overlays(s); }));
+      ->check(validator("--overlay", [](const std::string& s) { render::parse_overlays(s); }));
 #else
   cmd.add_option("--overlay", flags.overlay, "Overlays (this build has no renderer)");
 #endif
   cmd.add_option("--size", flags.size, "Image size in pixels")
       ->type_name("WxH")
       ->capture_default_str()
-      ->check(validator(parse_size));
+      ->check(validator("--size", parse_size));
   cmd.add_option("--delay", flags.delay_cs, "GIF time per step, 1/100 s")
       ->capture_default_str()
       ->transform(decimal_in(0, 65535));

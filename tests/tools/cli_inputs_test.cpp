@@ -206,8 +206,15 @@ TEST(CliInputs, HugeAndMalformedNumbersInOptions) {
       {"sweep " + kPaper + " --out /nonexistent/x --jobs 0x10", "--jobs"},
       {"render " + kPaper + " --png /nonexistent/x.png --seed 99999999999999999999", "--seed"},
       {"replay " + kPaper + " --gif /nonexistent/x.gif --delay 99999", "--delay"},
+      {"render " + kPaper + " --png /nonexistent/x.png --size 99999999999x64", "--size"},
+      {"render " + kPaper + " --png /nonexistent/x.png --size +640x480", "--size"},
+      {"render " + kPaper + " --png /nonexistent/x.png --overlay nosuch", "--overlay"},
   };
-  for (const auto& [args, needle] : cases) expect_one_line_error(run_vomcts(args), args, needle);
+  for (const auto& [args, needle] : cases) {
+    const CliResult r = run_vomcts(args);
+    expect_one_line_error(r, args, needle);
+    EXPECT_EQ(r.err.find(needle + ": " + needle), std::string::npos) << "flag named twice: " << r.err;
+  }
 }
 
 TEST(CliInputs, LeadingZerosAreDecimalNotOctal) {
