@@ -208,6 +208,15 @@ void EpisodeFrames::write(const std::string& gif_path, const std::string& frames
       }
     }
     if (!gif_path.empty()) write_file_atomically(gif_path, gif());
+    if (!frames_dir.empty()) {
+      // The folder now holds this episode's frames 0..n-1; a longer episode
+      // written there before left frames n, n+1, ... that would read as ours.
+      std::error_code ec;
+      for (int k = static_cast<int>(impl_->pngs.size());; ++k) {
+        const fs::path stale = fs::path(frames_dir) / frame_file_name(k);
+        if (!fs::is_regular_file(stale, ec) || !fs::remove(stale, ec)) break;
+      }
+    }
   } catch (...) {
     std::error_code ignored;
     for (const fs::path& p : files) fs::remove(p, ignored);

@@ -37,11 +37,25 @@ struct Fd {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+std::string replaceable_output(const std::string& path) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
   std::error_code ec;
-  VOMCTS_CHECK(!fs::is_directory(target, ec), path, ": is a directory");
+  VOMCTS_CHECK(!path.empty(), "an output path is empty");
+  VOMCTS_CHECK(!fs::is_directory(path, ec), path, ": is a directory");
+  fs::path target(path);
+  if (fs::is_symlink(target, ec)) {
+    target = fs::weakly_canonical(target, ec);
+    VOMCTS_CHECK(!ec, path, ": cannot follow the link: ", ec.message());
+  }
+  const fs::file_status st = fs::status(target, ec);
+  VOMCTS_CHECK(!fs::exists(st) || fs::is_regular_file(st), path,
+               ": exists and is not a regular file (a device, pipe or socket); outputs are "
+               "replaced whole, so name a file");
+  return target.string();
+}
+
+void write_file_atomically(const std::string& requested, const std::string& content) {
+  const std::string path = replaceable_output(requested);
   // A name of its own per process and call: concurrent writers of the same
   // target never share a temporary file, and a killed writer's leftover
   // (".tmp.<pid>.<n>") never shadows the target.

@@ -8,7 +8,15 @@
 
 namespace vomcts {
 
-/// Writes `content` to `path` atomically; throws vomcts::Error naming the path.
+/// The file an atomic write of `path` replaces: `path` itself, or, when it
+/// is a symbolic link, the file it names (the link stays a link). Throws
+/// vomcts::Error naming `path` when that exists and is not a regular file: a
+/// folder, a device such as /dev/null, a pipe or a socket would be swapped
+/// for a regular file by the rename.
+std::string replaceable_output(const std::string& path);
+
+/// Writes `content` to `path` atomically (to the file a symbolic link names);
+/// throws vomcts::Error naming the path.
 void write_file_atomically(const std::string& path, const std::string& content);
 
 /// Appends `line` and a newline to `path` (created if missing) in one

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "sim/atomic_file.hpp"
 #include "sweep/results.hpp"
+#include "sweep/summary.hpp"
 
 namespace vomcts {
 
@@ -68,6 +69,13 @@ MergePlan plan_merge(const std::vector<std::string>& inputs, const fs::path& out
     const fs::path rows_path = dir / kEpisodesFile;
     take(read_rows(rows_path.string()), rows_path.string(), dir);
     take_info(dir);
+  }
+  // The checks `vomcts report` makes of every row (outcome, counts, types):
+  // a merge must not produce a folder that report then refuses.
+  try {
+    summarize_rows(plan.rows, SweepInfo{});
+  } catch (const Error& e) {
+    throw Error(detail::concat("merge: the merged rows would not report: ", e.what()));
   }
   return plan;
 }

@@ -211,6 +211,9 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
   return e;
 }
 
+/// At most this many cells in one sweep (the paper's two specs: 1450 and 2900).
+constexpr std::size_t kMaxCells = 1000000;
+
 /// Every combination of the grid, last parameter fastest.
 std::vector<std::map<std::string, std::string>> grid_points(const PlannerEntry& e) {
   std::vector<std::map<std::string, std::string>> points(1);
@@ -455,6 +458,14 @@ class SpecLoader {
 
   void add_cells(const ScenarioEntry& e, const PlannerEntry& p,
                  const std::map<std::uint64_t, Variant>& variants, std::vector<Cell>& cells) {
+    // Counted before anything is built: a typo of a few zeros must be an
+    // error naming the entry, not gigabytes of cells.
+    double count = static_cast<double>(p.seeds.size());
+    for (const auto& [name, values] : p.grid) count *= static_cast<double>(values.size());
+    if (static_cast<double>(cells.size()) + count > static_cast<double>(kMaxCells))
+      r_.fail(p.node, p.field,
+              detail::concat("the sweep would have more than ", kMaxCells, " cells (this entry: ",
+                             count, " = seeds x grid points); split it into several specs"));
     for (const auto& point : grid_points(p)) {
       Params params = p.params;
       for (const auto& [k, v] : point) params.set(k, v);

@@ -8,6 +8,7 @@
 #include "sweep/figures.hpp"
 #include "sweep/summary.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
 
 namespace vomcts::cli {
 
@@ -47,11 +48,14 @@ void add_report_command(CLI::App& app, Action& chosen) {
       const auto rows = read_rows_for_report(dir);
       const auto groups = summarize_rows(rows, info);
       const std::string csv = (fs::path(dir) / "summary.csv").string();
+      const std::string fig_dir = figures.empty() ? (fs::path(dir) / "figures").string() : figures;
+      // Both outputs are checked before either is written.
+      check_output_file("summary", csv);
+      if (!no_figures) check_output_folder("--figures", fig_dir);
       write_file_atomically(csv, summary_csv(groups, info));
       print_table(groups, info);
       std::cout << "\n" << rows.size() << " episodes in " << groups.size() << " groups -> " << csv << "\n";
       if (!no_figures) {
-        const std::string fig_dir = figures.empty() ? (fs::path(dir) / "figures").string() : figures;
         const auto pngs = draw_figures(groups, info, fig_dir);
         std::cout << pngs.size() << " figures -> " << fig_dir << "\n";
       }

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/error.hpp"
 #include "planners/registry.hpp"
 #include "sim/episode.hpp"
 #include "tools/commands.hpp"
@@ -44,6 +45,9 @@ void add_run_command(CLI::App& app, Action& chosen) {
       // Every output path is checked before the episode runs: a bad one
       // costs no episode and leaves no file.
       if (!args.out.empty()) check_output_file("--out", args.out);
+      if (!args.out.empty() && !args.render.gif.empty())
+        VOMCTS_CHECK(!same_file_path(args.out, args.render.gif), "--out ", args.out, " and --gif ",
+                     args.render.gif, " name the same file: one output would overwrite the other");
       RenderOutputs render(args.render);
       RunOptions options;
       options.planner_name = choice.name;

@@ -1,4 +1,5 @@
 // vomcts: the command line. Errors print one line to stderr and exit non-zero.
+#include <csignal>
 #include <iostream>
 
 #include "core/error.hpp"
@@ -7,6 +8,9 @@
 
 int main(int argc, char** argv) {
   using namespace vomcts::cli;
+  // A file-size limit (ulimit -f) must fail the write (EFBIG), so the error
+  // path removes what was written, instead of killing the process mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"vomcts: online motion planning among moving obstacles (MCTS + Velocity Obstacles)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", VOMCTS_VERSION);

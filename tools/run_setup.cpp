@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "sim/atomic_file.hpp"
 #include "planners/registry.hpp"
 
 namespace vomcts::cli {
@@ -85,7 +86,21 @@ void check_output_file(const std::string& flag, const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   VOMCTS_CHECK(!fs::is_directory(path, ec), flag, " ", path, ": cannot write: it is a folder");
-  check_writable_folder(flag, path, fs::path(path).parent_path(), false);
+  std::string target;
+  try {
+    target = replaceable_output(path);
+  } catch (const Error& e) {
+    throw Error(detail::concat(flag, " ", e.what()));
+  }
+  check_writable_folder(flag, path, fs::path(target).parent_path(), false);
+}
+
+bool same_file_path(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ea, eb;
+  const fs::path pa = fs::weakly_canonical(fs::absolute(a), ea);
+  const fs::path pb = fs::weakly_canonical(fs::absolute(b), eb);
+  return !ea && !eb && pa == pb;
 }
 
 void check_output_folder(const std::string& flag, const std::string& path) {

@@ -42,6 +42,9 @@ std::string one_line(const std::string& text);
 /// `path` is not itself a folder. For checking every output before an
 /// episode runs, so a bad one costs nothing and leaves nothing.
 void check_output_file(const std::string& flag, const std::string& path);
+/// Whether two output paths name the same file (after making them absolute
+/// and following links), so that one would overwrite the other.
+bool same_file_path(const std::string& a, const std::string& b);
 /// The same for a folder that is created when missing (with its parents):
 /// `path` is a folder or absent, and its nearest existing ancestor a
 /// writable folder.

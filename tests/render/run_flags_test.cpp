@@ -57,6 +57,45 @@ TEST(RunRenderFlags, EveryOutputPathIsCheckedFirst) {
   }
 }
 
+TEST(RunRenderFlags, OutAndGifMustNameDifferentFiles) {
+  TempDir dir("run_same_path");
+  fs::create_directories(dir / "sub");
+  const std::string run = "run " + kPaper + " --planner straight --seed 1 ";
+  // The same file, also spelled differently.
+  for (const std::string& both : {"--out " + q(dir / "same.x") + " --gif " + q(dir / "same.x"),
+                                  "--out " + q(dir / "same.x") + " --gif " + q(dir / "sub/../same.x")}) {
+    const auto r = run_vomcts(run + both);
+    EXPECT_EQ(r.exit_code, 1) << both << ": " << r.err;
+    EXPECT_NE(r.err.find("name the same file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "same.x"));
+  }
+}
+
+TEST(RunRenderFlags, FramesOfALongerEarlierEpisodeAreRemoved) {
+  TempDir dir("run_stale_frames");
+  const std::string frames = q(dir / "frames");
+  // mcts_vo_tree reaches the goal in 83 steps on seed 2 (84 frames); straight
+  // hits an obstacle in step 15 on seed 1 (16 frames + the end = 17).
+  ASSERT_EQ(run_vomcts("run " + kPaper + " --planner mcts_vo_tree --set simulations=50 --seed 2 --frames " +
+                       frames).exit_code, 0);
+  const auto count = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames")) n += e.is_regular_file();
+    return n;
+  };
+  const int first = count();
+  ASSERT_GT(first, 40);
+  ASSERT_EQ(run_vomcts("run " + kPaper + " --planner straight --seed 1 --frames " + frames).exit_code, 0);
+  const int second = count();
+  EXPECT_LT(second, first);
+  EXPECT_TRUE(fs::exists(dir / "frames" / ("frame_" + std::string(5 - std::to_string(second - 1).size(), '0') +
+                                           std::to_string(second - 1) + ".png")));
+  // A file of the user's that is not a frame stays.
+  dir.write("frames/notes.txt", "mine");
+  ASSERT_EQ(run_vomcts("run " + kPaper + " --planner straight --seed 1 --frames " + frames).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "frames/notes.txt"));
+}
+
 TEST(RunRenderFlags, AWriteFailingAfterTheEpisodeRemovesWhatTheRunWrote) {
   TempDir dir("run_late_failure");
   // A folder where frame 2 should go: the paths check out, the write fails.

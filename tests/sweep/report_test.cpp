@@ -109,6 +109,17 @@ TEST(Report, PlannersWithoutTheXParameterAreFlatOverTheXRange) {
             std::string::npos);
 }
 
+TEST(Report, AFigureFolderThatCannotBeMadeFailsBeforeTheSummaryIsWritten) {
+  if (shell("gnuplot --version").second != 0) GTEST_SKIP() << "gnuplot not installed";
+  ScratchDir dir("figures_blocked");
+  make_sweep(dir / "out");
+  test::write_text(dir / "out/figures", "a file where the figure folder goes");
+  const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report " + dir / "out");
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("--figures " + dir / "out/figures"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out/summary.csv"));
+}
+
 TEST(Report, MissingFolderIsAClearError) {
   const auto [out, rc] = shell(std::string(VOMCTS_BINARY) + " report --no-figures /nonexistent/dir");
   EXPECT_EQ(rc, 1);

@@ -152,12 +152,22 @@ std::map<std::string, std::string> tree_of(const std::string& dir) {
   return files;
 }
 
+/// One complete episodes.jsonl line (what report needs), with `extra`
+/// fields ("\"record\":...") appended.
+std::string row(const std::string& key, const std::string& config, const std::string& extra = "",
+                const std::string& outcome = "timeout") {
+  return "{\"key\":\"" + key + "\",\"config\":\"" + config +
+         "\",\"scenario\":\"s\",\"planner\":\"p\",\"outcome\":\"" + outcome +
+         "\",\"steps\":3,\"collided_while_moving\":false,\"any_collision\":false,"
+         "\"discounted_return\":-1.0,\"contacts\":0,\"contacts_missed_by_step_end\":0" +
+         (extra.empty() ? "" : "," + extra) + "}\n";
+}
+
 TEST(SweepMerge, AFailedMergeLeavesNoTrace) {
   ScratchDir dir("merge_fail");
   std::filesystem::create_directories(dir / "a/records");
   std::filesystem::create_directories(dir / "b");
-  test::write_text(dir / "a/episodes.jsonl",
-                   "{\"key\":\"s/p/-/1\",\"config\":\"c1\",\"record\":\"records/one.json\"}\n");
+  test::write_text(dir / "a/episodes.jsonl", row("s/p/-/1", "c1", "\"record\":\"records/one.json\""));
   test::write_text(dir / "a/records/one.json", "{}");
   test::write_text(dir / "a/sweep.json", "{\"name\":\"x\"}");
   auto expect_fails_untouched = [&](const std::vector<std::string>& inputs, const std::string& out,
@@ -172,20 +182,24 @@ TEST(SweepMerge, AFailedMergeLeavesNoTrace) {
     EXPECT_EQ(tree_of(out), before) << says;
   };
   // A bad line in the middle of an input (not a torn tail).
-  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/2\"}\nnot json\n{\"key\":\"s/p/-/3\"}\n");
+  test::write_text(dir / "b/episodes.jsonl", row("s/p/-/2", "c") + "not json\n" + row("s/p/-/3", "c"));
   expect_fails_untouched({dir / "a", dir / "b"}, dir / "new1", "b/episodes.jsonl:2");
   EXPECT_FALSE(std::filesystem::exists(dir / "new1"));
+  // A row report would refuse (an outcome that does not exist).
+  test::write_text(dir / "b/episodes.jsonl", row("s/p/-/2", "c", "", "bogus"));
+  expect_fails_untouched({dir / "a", dir / "b"}, dir / "new1", "unknown outcome 'bogus'");
+  EXPECT_FALSE(std::filesystem::exists(dir / "new1"));
   // Folders of different specs.
-  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/2\"}\n");
+  test::write_text(dir / "b/episodes.jsonl", row("s/p/-/2", "c"));
   test::write_text(dir / "b/sweep.json", "{\"name\":\"y\"}");
   expect_fails_untouched({dir / "a", dir / "b"}, dir / "new2", "differs from the other folders");
   EXPECT_FALSE(std::filesystem::exists(dir / "new2"));
   // The same cell with other settings, into an OUT that already holds rows:
   // OUT keeps its bytes and gains no record file.
   std::filesystem::remove(dir / "b/sweep.json");
-  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/1\",\"config\":\"c2\"}\n");
+  test::write_text(dir / "b/episodes.jsonl", row("s/p/-/1", "c2"));
   ASSERT_NO_THROW(merge_runs({dir / "b"}, dir / "out"));
-  test::write_text(dir / "b/episodes.jsonl", "{\"key\":\"s/p/-/9\"}\n");
+  test::write_text(dir / "b/episodes.jsonl", row("s/p/-/9", "c"));
   expect_fails_untouched({dir / "b", dir / "a"}, dir / "out", "other settings");
   EXPECT_FALSE(std::filesystem::exists(dir / "out/records/one.json"));
   // A row whose record file is missing.

@@ -2,6 +2,7 @@
 // empty file, binary file, huge file, a device, a huge number), prints one
 // error line and exits non-zero; a failed run leaves no partial output file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <map>
@@ -238,7 +239,8 @@ TEST(CliOutputs, FailedRunLeavesNoFile) {
   r = run_vomcts("run " + kPaper + " --planner stop --max-steps 2 --out " + (dir / "no/dir/r.json").string());
   expect_one_line_error(r, "missing folder", "cannot write");
   // ... or the disk "fills up" mid-write (the file-size limit makes write() fail with EFBIG).
-  r = run_vomcts("run " + kPaper + " --planner straight --out " + out, "trap \"\" XFSZ; ulimit -f 4;");
+  // (vomcts ignores SIGXFSZ itself: the shell does not have to.)
+  r = run_vomcts("run " + kPaper + " --planner straight --out " + out, "ulimit -f 4;");
   expect_one_line_error(r, "file size limit", out + ": write failed");
   std::vector<std::string> left;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
@@ -248,6 +250,31 @@ TEST(CliOutputs, FailedRunLeavesNoFile) {
   r = run_vomcts("run " + kPaper + " --planner straight --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(out), 2048u);
+}
+
+TEST(CliOutputs, DevicesAndPipesAreRefusedAndLinksFollowed) {
+  TempDir dir("cli_special_outputs");
+  const std::string run = "run " + kPaper + " --planner stop --max-steps 2 --out ";
+  // A named pipe stands in for /dev/null: the rename would have swapped it
+  // for a regular file (as root, /dev/null itself).
+  const std::string fifo = (dir / "pipe").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0666), 0);
+  CliResult r = run_vomcts(run + fifo);
+  expect_one_line_error(r, "fifo", "not a regular file");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_TRUE(r.out.empty()) << "the episode ran: " << r.out;
+  // A link to a file: the file is replaced, the link stays a link.
+  const std::string real = dir.write("real.json", "old");
+  const std::string link = (dir / "link.json").string();
+  std::filesystem::create_symlink(real, link);
+  r = run_vomcts(run + link);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_GT(std::filesystem::file_size(real), 1000u);
+  // An empty path is an error (CLI11's), not "no output".
+  r = run_vomcts(run + "''");
+  expect_one_line_error(r, "empty --out", "--out");
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 }  // namespace
