@@ -112,8 +112,9 @@ struct MctsPlanner::Search {
     return choice;
   }
 
+  /// `steps` steps from (position, heading), the first of them simulated step `first_k`.
   template <bool kVo>
-  double rollout(Vec2 position, double heading, int steps, Rng& rng) {
+  double rollout(Vec2 position, double heading, int first_k, int steps, Rng& rng) {
     double value = 0.0;
     double discount = 1.0;
     const double min_speed = speeds.front();
@@ -129,7 +130,7 @@ struct MctsPlanner::Search {
         a = sample_free_action(position, heading, goal, max_turn, min_speed, max_speed, s.rollout,
                                rng);
       }
-      const StepOutcome o = model.step(position, heading, a);
+      const StepOutcome o = model.step(position, heading, a, first_k + k);
       value += discount * o.reward;
       if (o.terminal) break;
       discount *= s.gamma;
@@ -152,14 +153,14 @@ struct MctsPlanner::Search {
         Vec2 position = nodes[node].position;
         double heading = nodes[node].heading;
         const int depth = nodes[node].depth + 1;
-        const StepOutcome o = model.step(position, heading, edges[e].action);
+        const StepOutcome o = model.step(position, heading, edges[e].action, depth);
         edges[e].reward = o.reward;
         edges[e].terminal = o.terminal;
         if (!o.terminal) {
           edges[e].child = add_node(position, heading, depth, nullptr);
           const int steps = s.depth - depth;
-          leaf = s.vo_rollout ? rollout<true>(position, heading, steps, rng)
-                              : rollout<false>(position, heading, steps, rng);
+          leaf = s.vo_rollout ? rollout<true>(position, heading, depth + 1, steps, rng)
+                              : rollout<false>(position, heading, depth + 1, steps, rng);
         }
         break;
       }
@@ -188,7 +189,7 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
   Search& t = *search_;
   const MctsSettings& s = t.s;
   const ProblemSpec& spec = snapshot.spec();
-  t.model.build(snapshot, s.vo.obstacle_range);
+  t.model.build(snapshot, s.vo.obstacle_range, s.model_growth, s.depth);
   t.vo.reset(snapshot, s.vo);
   ordinary_action_offsets(snapshot, t.offsets, t.speeds);
   t.heading_count = spec.action_space.heading_count;
@@ -264,6 +265,9 @@ std::vector<ParamSpec> mcts_param_specs() {
                       "rollout: probability of a uniform instead of a goal-directed action"),
       ParamSpec::real("rollout_half_width", 1.0, 0.0, kPi,
                       "rollout: rad, goal-directed headings lie within goal direction +- this"),
+      ParamSpec::real("model_growth", 0.0, 0.0, 3600.0,
+                      "s: cap on the time for which a modelled obstacle's disc grows by v_max per "
+                      "simulated second (0: static, the paper's model; beyond the paper)"),
       ParamSpec::real("time_budget", 0.0, 0.0, 3600.0,
                       "s per step; > 0 runs simulations until spent (anytime; not reproducible)"),
   };
@@ -280,6 +284,7 @@ MctsSettings mcts_settings_from(const Params& p, bool vo_tree, bool vo_rollout) 
   s.rollout.epsilon = p.real("epsilon");
   s.rollout.half_width = p.real("rollout_half_width");
   s.vo = vo_settings_from(p);
+  s.model_growth = p.real("model_growth");
   s.time_budget = p.real("time_budget");
   s.vo_tree = vo_tree;
   s.vo_rollout = vo_rollout;

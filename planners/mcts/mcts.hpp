@@ -12,7 +12,8 @@
 // node added per simulation, then a rollout; tree depth + rollout length is
 // at most `depth`; returns are discounted by gamma; the root action is the one
 // with the highest mean Q. A fresh tree each step, in a node pool reused
-// between steps.
+// between steps. `model_growth` > 0 lets the model's obstacle discs grow with
+// the simulated step (planners/mcts/model.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct MctsSettings {
   SamplerSettings rollout;   ///< epsilon, goal half-width delta
   VoSettings vo;             ///< geometry, safety margin, obstacle range (also the model's range)
   double time_budget = 0.0;  ///< s per step; > 0: run simulations until it is spent (anytime)
+  /// s; > 0: at simulated step k a modelled obstacle's collision radius is
+  /// r_R + r_i + v_max,i min(k t_s, model_growth) (beyond the paper; 0 = static)
+  double model_growth = 0.0;
   bool vo_tree = false;      ///< prune tree actions with VO
   bool vo_rollout = false;   ///< sample rollout actions with VO
 };

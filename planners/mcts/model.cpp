@@ -11,19 +11,33 @@ bool on_border(const Segment& w, const Bounds& map) {
 }
 }  // namespace
 
-void PlanningModel::build(const Snapshot& snapshot, double obstacle_range) {
+void PlanningModel::build(const Snapshot& snapshot, double obstacle_range, double growth,
+                          int max_step) {
   const ProblemSpec& spec = snapshot.spec();
   const RobotState& robot = snapshot.robot;
   x_.clear();
   y_.clear();
   hit2_.clear();
   const double range2 = obstacle_range * obstacle_range;
+  std::vector<const ObstacleView*>& kept = kept_scratch_;
+  kept.clear();
   for (const ObstacleView& o : snapshot.obstacles) {
     if ((o.position - robot.position).squaredNorm() > range2) continue;
     x_.push_back(o.position.x());
     y_.push_back(o.position.y());
-    const double hit = robot.radius + o.radius;
-    hit2_.push_back(hit * hit);
+    kept.push_back(&o);
+  }
+  // Level j's time: min(j t_s, growth); the last level is the first whose
+  // j t_s reaches the cap (or the deepest step), all deeper steps share it.
+  last_level_ = 0;
+  while (growth > 0.0 && last_level_ < max_step && last_level_ * spec.dt < growth) ++last_level_;
+  for (int j = 0; j <= last_level_; ++j) {
+    const double t = std::min(j * spec.dt, growth);
+    for (const ObstacleView* o : kept) {
+      // Without growth t = 0 and this is (r_R + r_i)^2 exactly, the static model.
+      const double hit = robot.radius + o->radius + (j == 0 ? 0.0 : o->max_speed * t);
+      hit2_.push_back(hit * hit);
+    }
   }
   interior_walls_.clear();
   for (const Segment& w : spec.walls)
