@@ -81,9 +81,10 @@ void add_sweep_command(CLI::App& app, Action& chosen) {
       if (s.stale_rows > 0)
         std::cerr << "vomcts: note: " << s.stale_rows << " rows of " << args.out << "/" << kEpisodesFile
                   << " belong to no cell of this spec; they stay (and `vomcts report` counts them)\n";
-      std::printf("%s: %d cells%s, %d already done, %d run in %.1f s (%.2f episodes/s on %d threads) -> %s/%s\n",
+      std::printf("%s: %d cells%s, %d already done, %d run in %.1f s (%.2f episodes/s on %d %s) -> %s/%s\n",
                   sweep.name.c_str(), s.cells, count > 1 ? (" in shard " + args.shard).c_str() : "",
                   s.already_done, s.ran, s.seconds, s.seconds > 0 ? s.ran / s.seconds : 0.0, jobs,
+                  jobs == 1 ? "thread" : "threads",
                   args.out.c_str(), kEpisodesFile);
       return 0;
     };

@@ -1,5 +1,6 @@
 // vomcts: the command line. Errors print one line to stderr and exit non-zero.
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 
 #include "core/error.hpp"
@@ -19,6 +20,20 @@ int main(int argc, char** argv) {
                         add_replay_command, add_render_command, add_test_command,
                         add_sweep_command, add_merge_command, add_report_command})
     add(app, chosen);
+  // CLI11 answers an unknown first word with "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "vomcts: error: unknown command '" << one_line(argv[1]) << "' (commands: " << names
+                << "; see vomcts --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,6 +51,13 @@ int main(int argc, char** argv) {
     return chosen ? chosen() : 2;
   } catch (const vomcts::Error& e) {
     std::cerr << "vomcts: error: " << one_line(e.what()) << "\n";
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // "PATH: reason" like our own errors, not the library's "filesystem error: status: ... [PATH]".
+    std::string paths = e.path1().string();
+    if (!e.path2().empty()) paths += " -> " + e.path2().string();
+    std::cerr << "vomcts: error: " << one_line(paths.empty() ? "(empty path)" : paths) << ": "
+              << e.code().message() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "vomcts: error: " << one_line(e.what()) << "\n";

@@ -137,9 +137,10 @@ void RenderOutputs::write(const EpisodeRecord& record) {
   impl_->frames->finish(record);
   impl_->frames->write(flags.gif, flags.frames);
   const int frames = impl_->frames->frames_drawn();
-  if (!flags.gif.empty()) std::cout << "wrote " << flags.gif << " (" << frames << " frames)\n";
+  if (!flags.gif.empty())
+    std::cout << "wrote " << flags.gif << " (" << frames << (frames == 1 ? " frame)\n" : " frames)\n");
   if (!flags.frames.empty())
-    std::cout << "wrote " << frames << " frames to " << flags.frames << "\n";
+    std::cout << "wrote " << frames << (frames == 1 ? " frame to " : " frames to ") << flags.frames << "\n";
 #else
   (void)record;
 #endif

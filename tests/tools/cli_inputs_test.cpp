@@ -210,11 +210,16 @@ TEST(CliInputs, HugeAndMalformedNumbersInOptions) {
       {"render " + kPaper + " --png /nonexistent/x.png --size 99999999999x64", "--size"},
       {"render " + kPaper + " --png /nonexistent/x.png --size +640x480", "--size"},
       {"render " + kPaper + " --png /nonexistent/x.png --overlay nosuch", "--overlay"},
+      {"frobnicate " + kPaper, "unknown command 'frobnicate'"},
+      // A name over NAME_MAX: the filesystem's error, as "PATH: reason".
+      {"run " + kPaper + " --out /tmp/" + std::string(300, 'a') + ".json", "File name too long"},
+      {"run " + kPaper + " --frames /tmp/" + std::string(300, 'a'), std::string(300, 'a') + ": File name too long"},
   };
   for (const auto& [args, needle] : cases) {
     const CliResult r = run_vomcts(args);
     expect_one_line_error(r, args, needle);
     EXPECT_EQ(r.err.find(needle + ": " + needle), std::string::npos) << "flag named twice: " << r.err;
+    EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << "the library's wording: " << r.err;
   }
 }
 
