@@ -21,6 +21,7 @@ struct MergePlan {
   std::vector<nlohmann::json> rows;
   std::vector<std::pair<fs::path, fs::path>> record_copies;  ///< from -> to
   std::string info;                                          ///< sweep.json text, "" when none
+  std::size_t out_rows = 0;  ///< rows OUT's own episodes.jsonl held when planned
   MergeStats stats;
 };
 
@@ -60,7 +61,9 @@ MergePlan plan_merge(const std::vector<std::string>& inputs, const fs::path& out
     plan.info = other;
   };
   if (fs::is_regular_file(out_dir / kEpisodesFile)) {
-    take(read_rows((out_dir / kEpisodesFile).string()), (out_dir / kEpisodesFile).string(), out_dir);
+    const RowsFile own = read_rows((out_dir / kEpisodesFile).string());
+    plan.out_rows = own.rows.size();
+    take(own, (out_dir / kEpisodesFile).string(), out_dir);
     take_info(out_dir);
   }
   for (const std::string& in : inputs) {
@@ -101,9 +104,8 @@ MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string&
     const bool had_rows = fs::exists(out_dir / kEpisodesFile);
     RowAppender lock((out_dir / kEpisodesFile).string());
     if (!had_rows) made_files.push_back(out_dir / kEpisodesFile);
-    const std::size_t own = lock.existing().rows.size();
-    VOMCTS_CHECK(had_rows || own == 0, (out_dir / kEpisodesFile).string(),
-                 ": appeared while merging (a sweep writing there?)");
+    VOMCTS_CHECK(lock.existing().rows.size() == plan.out_rows, (out_dir / kEpisodesFile).string(),
+                 ": changed while merging (a sweep writing there?)");
     for (const auto& [from, to] : plan.record_copies) {
       if (!fs::exists(to)) made_files.push_back(to);
       fs::create_directories(to.parent_path());

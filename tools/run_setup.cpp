@@ -84,8 +84,6 @@ void check_writable_folder(const std::string& flag, const std::string& path,
 
 void check_output_file(const std::string& flag, const std::string& path) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  VOMCTS_CHECK(!fs::is_directory(path, ec), flag, " ", path, ": cannot write: it is a folder");
   std::string target;
   try {
     target = replaceable_output(path);

@@ -35,7 +35,7 @@ void PlanningModel::build(const Snapshot& snapshot, double obstacle_range, doubl
     const double t = std::min(j * spec.dt, growth);
     for (const ObstacleView* o : kept) {
       // Without growth t = 0 and this is (r_R + r_i)^2 exactly, the static model.
-      const double hit = robot.radius + o->radius + (j == 0 ? 0.0 : o->max_speed * t);
+      const double hit = robot.radius + o->radius + o->max_speed * t;
       hit2_.push_back(hit * hit);
     }
   }
