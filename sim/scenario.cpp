@@ -15,6 +15,7 @@
 #include "core/rng.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/crowd/crowd_scenario.hpp"
+#include "sim/speed_declaration.hpp"
 #include "sim/expectation.hpp"
 #include "core/limits.hpp"
 #include "sim/yaml_reader.hpp"
@@ -160,16 +161,6 @@ bool exceeds_declared_speed(double known, double declared) {
   return known > declared * (1.0 + kSpeedCheckTolerance) + kSpeedCheckTolerance;
 }
 
-namespace {
-
-/// An obstacle entry's `max_speed` (a number, or `from_data`) and
-/// `speed_check` (error | warn), read before its behaviour.
-struct SpeedDeclaration {
-  double value = 0.2;
-  bool from_data = false;
-  bool warn_only = false;
-};
-
 SpeedDeclaration read_speed_declaration(const YamlReader& r, const YAML::Node& e, const std::string& field) {
   SpeedDeclaration d;
   const YAML::Node n = e["max_speed"];
@@ -179,10 +170,6 @@ SpeedDeclaration read_speed_declaration(const YamlReader& r, const YAML::Node& e
   return d;
 }
 
-/// The max_speed planners are told for an obstacle that moves at `known`
-/// (when known): the declaration, unless that is below `known` (an error
-/// naming the obstacle, or with speed_check: warn the world's counted
-/// warning), or `from_data` (then `known`).
 double checked_max_speed(const YamlReader& r, const YAML::Node& e, const std::string& field,
                          const SpeedDeclaration& d, std::optional<double> known,
                          const std::string& what) {
@@ -200,6 +187,8 @@ double checked_max_speed(const YamlReader& r, const YAML::Node& e, const std::st
                           "max_speed: from_data, or speed_check: warn"));
   return d.value;
 }
+
+namespace {
 
 /// An obstacle whose disc overlaps the robot's at the start makes every
 /// episode a collision at step 0: an error, not a result.
@@ -380,7 +369,7 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "(file)", "empty scenario");
   r.check_keys(root, "", {"name", "description", "map", "walls", "robot", "obstacles", "episode",
-                          "reward", "planner", "expect"});
+                          "crowd", "reward", "planner", "expect"});
   s.name = r.text(root, "name", "", "");
   s.description = r.text(root, "description", "", "");
 
@@ -450,6 +439,15 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
         static_cast<int>(r.integer(e, "headings", "episode", 11, 1, 361));
     ep.action_space.include_current_heading =
         r.boolean(e, "include_current_heading", "episode", true);
+  }
+  if (const YAML::Node c = root["crowd"]; c.IsDefined()) {
+    r.check_keys(c, "crowd", {"update_period"});
+    s.crowd_update_period = r.real(c, "update_period", "crowd", s.crowd_update_period, 1e-4, 100.0);
+    const double updates = crowd_updates_per_step(s.episode.dt, s.crowd_update_period);
+    if (updates > kMaxCrowdUpdatesPerStep)
+      r.fail(c["update_period"], "crowd.update_period",
+             detail::concat("dt ", s.episode.dt, " s at ", s.crowd_update_period, " s is ", updates,
+                            " crowd updates per step; at most ", kMaxCrowdUpdatesPerStep, " are allowed"));
   }
   if (const YAML::Node w = root["reward"]; w.IsDefined()) {
     r.check_keys(w, "reward", {"goal", "collision", "out_of_bounds", "distance_scale",
@@ -790,6 +788,12 @@ nlohmann::json scenario_to_json(const Scenario& s, const std::vector<ObstacleSpe
   const auto limit = [](double x) { return x == kNoLimit ? nlohmann::json(nullptr) : nlohmann::json(x); };
   if (k.model != Kinematics::heading_jump) robot["kinematics"] = to_string(k.model);
   if (r.strict_limits) robot["strict_limits"] = true;
+  // Only scenarios with reacting pedestrians name their update period.
+  if (std::any_of(resolved.begin(), resolved.end(), [](const ObstacleSpec& o) {
+        return o.behaviour.type == BehaviourType::orca || o.behaviour.type == BehaviourType::social_force;
+      }))
+    out["crowd"] = {{"update_period", s.crowd_update_period},
+                    {"updates_per_step", static_cast<int>(crowd_updates_per_step(e.dt, s.crowd_update_period))}};
   if (k.model == Kinematics::unicycle) {
     robot["max_accel"] = limit(k.max_accel);
     robot["max_angular_accel"] = limit(k.max_angular_accel);

@@ -147,6 +147,10 @@ struct Scenario {
   std::vector<CrowdGenerator> generators;  ///< reacting pedestrians placed per seed, ids after the groups'
   std::vector<RecordedSource> recorded;    ///< recorded pedestrians (window per seed), ids last
   EpisodeSpec episode;
+  /// s (crowd.update_period): the longest time between two updates of the
+  /// reacting pedestrians; each macro-step is split into the fewest equal updates
+  /// that keep to it (one when it is at least dt).
+  double crowd_update_period = kCrowdUpdatePeriod;
   RewardSpec reward;
   PlannerDefaults planner;
   nlohmann::json expect;                ///< the raw `expect:` block, for `vomcts test` (null if none)

@@ -65,7 +65,41 @@ struct ObstacleSlot {
   bool leaving = false;
   Vec2 position = Vec2::Zero();  ///< at the current step start
   Vec2 target = Vec2::Zero();    ///< at the current step end (valid during step())
+  Vec2 step_start = Vec2::Zero();  ///< at the last step's start
   std::optional<Vec2> velocity;  ///< m/s over the last step (none before the first)
+  /// A crowd member's path through the step (Crowd::path: pieces + 1 points),
+  /// when it has more than one piece; else null and the body moves straight.
+  const Vec2* path = nullptr;
+  int pieces = 1;
+  std::optional<Vec2> pending;  ///< next() of a non-member, asked before the crowd updates
+
+  /// Where it is a fraction f in [0, 1] into the step (from step_start).
+  Vec2 position_at(double f) const {
+    if (!path) return step_start + f * (target - step_start);
+    const double x = f * pieces;
+    const int k = std::clamp(static_cast<int>(x), 0, pieces - 1);
+    return path[k] + (x - k) * (path[k + 1] - path[k]);
+  }
+  /// m/s, a fraction f into the step (the piece it is on; at a piece's end, that piece).
+  Vec2 velocity_at(double f, double dt) const {
+    if (!path) return (target - step_start) / dt;
+    const int k = std::clamp(static_cast<int>(std::ceil(f * pieces)) - 1, 0, pieces - 1);
+    return (path[k + 1] - path[k]) * (pieces / dt);
+  }
+  /// m walked over the step (its path's length).
+  double travel() const {
+    if (!path) return (target - step_start).norm();
+    double d = 0.0;
+    for (int k = 0; k < pieces; ++k) d += (path[k + 1] - path[k]).norm();
+    return d;
+  }
+  /// m, the longest piece (the speed check compares it with max_speed dt / pieces).
+  double longest_piece() const {
+    if (!path) return (target - step_start).norm();
+    double d = 0.0;
+    for (int k = 0; k < pieces; ++k) d = std::max(d, (path[k + 1] - path[k]).norm());
+    return d;
+  }
 };
 
 /// The robot's motion over one macro-step: straight (heading_jump) or on the
@@ -164,13 +198,15 @@ struct World::Impl {
     robot_body->CreateFixture(&fd);
 
     resolved = resolve_obstacles(s, seed);
-    crowd = Crowd::make(resolved, s.map, problem.walls, s.episode.dt, seed);
+    crowd = Crowd::make(resolved, s.map, problem.walls, s.episode.dt, s.crowd_update_period, seed);
     for (ObstacleSpec spec : resolved) {
       ObstacleSlot slot;
       const std::size_t index = obstacles.size();
       slot.behaviour = crowd && crowd->is_member(index) ? crowd->member(index)
                                                         : make_behaviour(spec, s.map, s.episode.dt, seed);
       slot.position = spec.position;
+      slot.step_start = spec.position;
+      slot.target = spec.position;
       slot.present = slot.behaviour->starts_present() && !slot.behaviour->finished(slot.position);
       b2BodyDef od;
       od.type = b2_kinematicBody;
@@ -227,8 +263,8 @@ struct World::Impl {
       const ObstacleSlot& o = obstacles[(tag - 2) / 2];
       c.kind = BodyKind::obstacle;
       c.body_id = o.spec.id;
-      const Vec2 po = o.position + f * (o.target - o.position);
-      other_velocity = (o.target - o.position) / problem.dt;
+      const Vec2 po = o.position_at(f);
+      other_velocity = o.velocity_at(f, problem.dt);
       toward = po - pr;
     } else {
       const std::size_t wall = (tag - 3) / 2;
@@ -250,21 +286,34 @@ struct World::Impl {
     return c;
   }
 
-  /// The crowd reads the state at the step start: every present obstacle and
-  /// the robot moving at the velocity of its last action.
-  void update_crowd() {
-    std::vector<Vec2> positions(obstacles.size());
-    std::vector<char> present(obstacles.size());
-    for (std::size_t i = 0; i < obstacles.size(); ++i)
-      positions[i] = obstacles[i].position, present[i] = obstacles[i].present;
+  /// The crowd reads the state at the step start (every present obstacle, the
+  /// robot moving at the velocity of its last action) and where the others
+  /// (their targets are known) and the robot go during the step.
+  void update_crowd(const RobotMotion& motion, const std::vector<char>& moving) {
+    const int K = crowd->updates_per_step();
+    crowd_positions.resize(obstacles.size());
+    crowd_present.resize(obstacles.size());
+    crowd_targets.resize(obstacles.size());
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      crowd_positions[i] = obstacles[i].position;
+      crowd_present[i] = obstacles[i].present;
+      crowd_targets[i] = obstacles[i].target;
+    }
+    crowd_robot_path.resize(static_cast<std::size_t>(K) + 1);
+    crowd_robot_path[0] = robot.position;
+    for (int k = 1; k <= K; ++k) crowd_robot_path[static_cast<std::size_t>(k)] = motion.position_at(static_cast<double>(k) / K);
     CrowdInput in;
-    in.positions = &positions;
-    in.present = &present;
-    in.robot_position = robot.position;
+    in.positions = &crowd_positions;
+    in.present = &crowd_present;
+    in.targets = &crowd_targets;
+    in.moving = &moving;
+    in.robot_path = &crowd_robot_path;
     in.robot_velocity = robot.speed * unit(robot.heading);
     in.robot_radius = robot.radius;
     crowd->update(in);
   }
+  std::vector<Vec2> crowd_positions, crowd_targets, crowd_robot_path;
+  std::vector<char> crowd_present, crowd_moving;
 
   WorldStepResult advance(const Action& action) {
     WorldStepResult result;
@@ -311,19 +360,34 @@ struct World::Impl {
     const Vec2 p1 = motion.p1;
     const double travel_speed = std::abs(motion.arc ? motion.rate.v : a.speed);
 
-    // Every obstacle's step-end position first, from the same start state.
-    if (crowd) update_crowd();
-    for (ObstacleSlot& o : obstacles) {
+    // Every obstacle's step-end position first, from the same start state:
+    // the others' first, then the crowd's, whose later updates see the others
+    // on their way (a behaviour's next() depends on its own state only).
+    for (ObstacleSlot& o : obstacles) o.step_start = o.position;
+    if (crowd) {
+      crowd_moving.assign(obstacles.size(), 0);
+      for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        ObstacleSlot& o = obstacles[i];
+        if (!o.present || crowd->is_member(i)) continue;
+        o.pending = o.behaviour->next(step, o.position);
+        if (o.pending) o.target = *o.pending, crowd_moving[i] = 1;
+      }
+      update_crowd(motion, crowd_moving);
+    }
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      ObstacleSlot& o = obstacles[i];
       if (!o.present) continue;
-      const std::optional<Vec2> next = o.behaviour->next(step, o.position);
+      const bool member = crowd && crowd->is_member(i);
+      const std::optional<Vec2> next = crowd && !member ? o.pending : o.behaviour->next(step, o.position);
       if (!next) {
         o.present = false;
         o.body->SetEnabled(false);
         continue;
       }
       o.target = *next;
+      if (member && crowd->updates_per_step() > 1) o.path = crowd->path(i), o.pieces = crowd->updates_per_step();
       o.leaving = o.behaviour->finished(o.target);
-      if ((o.target - o.position).norm() > o.spec.max_speed * dt * (1.0 + 1e-9) + 1e-12)
+      if (o.longest_piece() > o.spec.max_speed * dt / o.pieces * (1.0 + 1e-9) + 1e-12)
         result.warnings.push_back(detail::concat("obstacle ", o.spec.id, " moved faster than its max_speed ",
                                                  o.spec.max_speed, " m/s"));
       // Conservative broad phase: an obstacle whose disc cannot reach the
@@ -331,8 +395,7 @@ struct World::Impl {
       // through the sub-steps and is moved to its step-end position afterwards.
       // Box2D skips sleeping bodies in its solver, which keeps a macro-step cheap.
       // An arc is no longer than |v| t_s, so the reach bounds it too.
-      const double reach = robot.radius + o.spec.radius + travel_speed * dt +
-                           (o.target - o.position).norm() + kBroadPhaseMargin;
+      const double reach = robot.radius + o.spec.radius + travel_speed * dt + o.travel() + kBroadPhaseMargin;
       if ((o.position - p0).squaredNorm() > reach * reach) {
         o.body->SetAwake(false);
       } else {
@@ -359,6 +422,17 @@ struct World::Impl {
         robot_body->SetLinearVelocity(to_b2((arc_to - arc_from) / (dt / S)));
         arc_from = arc_to;
       }
+      // A crowd member on a path of several pieces: like the arc, each
+      // sub-step starts on the exact path point and moves along the chord to
+      // the next one.
+      if (crowd && crowd->updates_per_step() > 1)
+        for (ObstacleSlot& o : obstacles) {
+          if (!o.present || !o.path || !o.body->IsAwake()) continue;
+          const Vec2 from = o.position_at(static_cast<double>(c - 1) / S);
+          const Vec2 to = o.position_at(static_cast<double>(c) / S);
+          o.body->SetTransform(to_b2(from), 0.0f);
+          o.body->SetLinearVelocity(to_b2((to - from) / (dt / S)));
+        }
       world.Step(h, 1, 1);
     }
     // Pin the bodies to the exact double-precision step-end positions.
@@ -503,6 +577,15 @@ std::vector<ObstacleState> World::obstacles() const {
   std::vector<ObstacleState> out;
   for (const auto& o : impl_->obstacles)
     if (o.present) out.push_back({o.spec.id, o.position, o.spec.radius, o.spec.max_speed, o.velocity});
+  return out;
+}
+
+std::vector<ObstacleState> World::obstacles_within_last_step(double f) const {
+  std::vector<ObstacleState> out;
+  for (const auto& o : impl_->obstacles)
+    if (o.present)
+      out.push_back({o.spec.id, impl_->step == 0 ? o.position : o.position_at(f), o.spec.radius, o.spec.max_speed,
+                     o.velocity});
   return out;
 }
 

@@ -54,6 +54,11 @@ class World {
   int step_index() const;
   RobotPose robot() const;
   std::vector<ObstacleState> obstacles() const;  ///< present ones, by id
+  /// The obstacles present now, where they were a fraction `f` in [0, 1] into
+  /// the last macro-step (1: obstacles()), on the path the world moved them
+  /// along: straight, or a crowd member's pieces (crowd.update_period). For
+  /// tests that check gaps between sub-steps; before any step, obstacles().
+  std::vector<ObstacleState> obstacles_within_last_step(double f) const;
   const std::vector<ObstacleSpec>& resolved_obstacles() const;
   WorldInfo info() const;
   /// Surface gap from the robot to the nearest obstacle or wall (m, < 0 when overlapping).

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "sim/crowd/recorded.hpp"
+#include "sim/speed_declaration.hpp"
 
 namespace vomcts {
 
@@ -162,7 +163,7 @@ void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::s
                           const std::string& base, Scenario& s) {
   r.check_keys(e, field, {"recorded", "format", "fps", "seconds_per_frame", "start_time", "end_time",
                           "window_stride", "transform", "crop", "radius", "max_gap", "max_speed",
-                          "walls_from"});
+                          "speed_check", "walls_from"});
   RecordedSource src;
   const std::string file = resolve_path(r.text(e["recorded"], field + ".recorded"), base);
   const RecordedFormat format =
@@ -201,16 +202,18 @@ void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::s
   src.crop.min = src.crop.min.cwiseMax(s.map.min);
   src.crop.max = src.crop.max.cwiseMin(s.map.max);
   src.radius = r.real(e, "radius", field, 0.3, 1e-3, 100.0);
-  if (const YAML::Node ms = e["max_speed"]; ms.IsDefined() && !(ms.IsScalar() && ms.Scalar() == "from_data")) {
-    src.max_speed = r.real(ms, field + ".max_speed", 0.0, 100.0);
-    // A bound the data breaks would be a lie to the planners.
-    for (const RecordedTrack& tr : *src.tracks) {
-      const double v = track_max_speed(tr, src.max_gap);
-      if (v > *src.max_speed)
-        r.fail(ms, field + ".max_speed",
-               detail::concat(*src.max_speed, " m/s is below the data: pedestrian ", tr.source_id,
-                              " of ", file, " moves at ", v, " m/s (use from_data)"));
-    }
+  // Without max_speed, as with from_data, planners are told each person's own
+  // fastest speed. A number is one bound for everyone, checked against the
+  // fastest person as every loader checks it (a bound the data break would
+  // be a lie to the planners, unless speed_check: warn).
+  const SpeedDeclaration speed = read_speed_declaration(r, e, field);
+  if (e["max_speed"].IsDefined() && !speed.from_data) {
+    double fastest = 0.0;
+    int who = 0;
+    for (const RecordedTrack& tr : *src.tracks)
+      if (const double v = track_max_speed(tr, src.max_gap); v > fastest) fastest = v, who = tr.source_id;
+    src.max_speed = checked_max_speed(r, e, field, speed, fastest,
+                                      detail::concat(file, ": pedestrian ", who));
   }
   if (const YAML::Node w = e["walls_from"]; w.IsDefined()) {
     const std::string xml = resolve_path(r.text(w, field + ".walls_from"), base);

@@ -1,6 +1,8 @@
 #pragma once
 // The static description of reacting pedestrians (orca, social_force) and of
 // recorded ones, as scenario files give them (docs/scenarios.md, "Crowds").
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +11,20 @@
 #include "core/geometry.hpp"
 
 namespace vomcts {
+
+/// s, the default longest time between two crowd updates (crowd.update_period).
+/// Measured (docs/simulation.md, "Crowd update period"): one ORCA update per
+/// 0.25 s lets a dense circle overlap by up to 0.20 m; at 0.1 s it does not.
+inline constexpr double kCrowdUpdatePeriod = 0.1;
+/// The most crowd updates one macro-step may be split into.
+inline constexpr int kMaxCrowdUpdatesPerStep = 1000;
+
+/// The number of equal updates a macro-step of `dt` (s) is split into so that
+/// none is longer than `update_period` (s): ceil(dt / update_period), at least 1.
+/// The slack keeps an exact divisor exact: 0.25 s at 0.125 s is 2 updates, not 3.
+inline double crowd_updates_per_step(double dt, double update_period) {
+  return std::max(1.0, std::ceil(dt / update_period - 1e-9));
+}
 
 /// What a reacting pedestrian does once it reaches its goal.
 enum class GoalRule {

@@ -175,6 +175,49 @@ TEST(OrcaWorld, TwentyAgentCircleCrossesWithoutOverlapAndArrives) {
   RecordProperty("closest_gap_m", std::to_string(closest));
 }
 
+/// The 20-agent circle at the crowd scenarios' dt 0.25 s: the closest two
+/// agents come over `seeds` seeds, checked at every Box2D sub-step (and the
+/// path's corners) on the paths the world moves them along.
+double dense_circle_min_gap(const std::string& crowd_section, int seeds) {
+  const Scenario s = scenario_from(
+      "map: {width: 12, height: 12}\n"
+      "robot: {start: [0.5, 0.5], goal: [11.5, 11.5], radius: 0.2}\n"
+      "episode: {dt: 0.25, substeps: 5, max_steps: 1000}\n" +
+      crowd_section +
+      "obstacles:\n"
+      "  - {generator: circle_crossing, count: 20, center: [6, 6], circle_radius: 4, radius: 0.3,\n"
+      "     max_speed: 1.0, behaviour: {type: orca, goal_radius: 0.05, sees_robot: false}}\n");
+  double closest = 1e9;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    World w(s, static_cast<std::uint64_t>(seed));
+    for (int k = 0; k < 100; ++k) {  // 25 s: every seed has crossed by then
+      w.step({0.0, 0.0});
+      closest = std::min(closest, crowd_test::min_gap_within_last_step(w, 30));
+    }
+  }
+  return closest;
+}
+
+TEST(OrcaWorld, SeveralCrowdUpdatesPerStepKeepTheDenseCircleApart) {
+  // One ORCA update per 0.25 s step: the knot at the centre is too tight for
+  // its linear programs and agents overlap (measured: by up to 0.20 m). The
+  // default update period (0.1 s: 3 updates per step) keeps them apart.
+  const double once = dense_circle_min_gap("crowd: {update_period: 0.25}\n", 5);
+  const double split = dense_circle_min_gap("", 5);
+  RecordProperty("min_gap_one_update_m", std::to_string(once));
+  RecordProperty("min_gap_default_m", std::to_string(split));
+  EXPECT_LT(once, -0.05) << "the coarse case no longer overlaps: the test lost its point";
+  EXPECT_GE(split, -0.01) << "two agents overlapped by more than 1 cm with the default update period";
+}
+
+TEST(CrowdUpdates, StepsSplitIntoTheFewestUpdatesWithinThePeriod) {
+  EXPECT_EQ(crowd_updates_per_step(0.25, 0.1), 3.0);
+  EXPECT_EQ(crowd_updates_per_step(0.25, 0.125), 2.0);  // an exact divisor stays exact
+  EXPECT_EQ(crowd_updates_per_step(0.1, 0.1), 1.0);
+  EXPECT_EQ(crowd_updates_per_step(0.25, 1.0), 1.0);    // never fewer than one
+  EXPECT_EQ(crowd_updates_per_step(1.0, 0.1), 10.0);
+}
+
 TEST(OrcaWorld, SymmetricCircleStaysSymmetric) {
   // Agents evenly on the circle: the motion keeps the start's symmetry (turning
   // the scene by 2 pi / n maps agent k onto agent k + 1).

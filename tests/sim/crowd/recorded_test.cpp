@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -159,6 +160,36 @@ TEST(SharedScenes, CountsMatchTheReadme) {
       EXPECT_GE(load_map_xml(root + "/" + e.folder + "/map.xml", SceneTransform{}).size(), 4u) << e.folder;
     }
   }
+}
+
+TEST(RecordedEntry, DeclaredSpeedIsCheckedLikeEveryLoaderOrWarnsWithSpeedCheckWarn) {
+  // One person walking 1 m/s (0.4 m per 0.4 s annotation), declared 0.5 m/s.
+  const auto dir = std::filesystem::temp_directory_path() / "vomcts_recorded_speed_check";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "walk.txt");
+    for (int k = 0; k < 10; ++k) f << row(780 + 6 * k, 1, 2.0 + 0.4 * k, 3.0);
+  }
+  const std::string head =
+      "map: {width: 10, height: 10}\nrobot: {start: [1, 8], goal: [9, 9]}\n"
+      "episode: {dt: 0.4, substeps: 4, max_steps: 20}\n"
+      "obstacles:\n  - {recorded: walk.txt, fps: 15, max_speed: 0.5";
+  try {
+    parse_scenario(head + "}\n", "s.yaml", dir.string());
+    ADD_FAILURE() << "a bound the data break loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pedestrian 1 moves at up to 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("speed_check: warn"), std::string::npos) << e.what();
+  }
+  const Scenario s = parse_scenario(head + ", speed_check: warn}\n", "s.yaml", dir.string());
+  ASSERT_EQ(s.recorded.size(), 1u);
+  EXPECT_EQ(s.recorded[0].max_speed, 0.5);  // the declaration stands
+  World w(s, 0);
+  int warnings = 0;
+  for (int k = 0; k < 5; ++k)
+    for (const std::string& m : w.step({0.0, 0.0}).warnings) warnings += m.find("faster") != std::string::npos;
+  EXPECT_GT(warnings, 0) << "the world counts the person outrunning its declared speed";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SharedScenes, ScenariosLoadAndSeedsSelectWindows) {

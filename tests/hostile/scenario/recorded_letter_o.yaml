@@ -1,0 +1,6 @@
+# expect: letter_o.txt:2: a field is not a number
+map: {width: 10, height: 10}
+robot: {start: [1, 1], goal: [9, 9]}
+episode: {dt: 0.4, substeps: 4, max_steps: 20}
+obstacles:
+  - {recorded: ../recorded/letter_o.txt, format: obsmat, fps: 15}

@@ -1,0 +1,6 @@
+# expect: nine_numbers.txt:2: expected 8 numbers
+map: {width: 10, height: 10}
+robot: {start: [1, 1], goal: [9, 9]}
+episode: {dt: 0.4, substeps: 4, max_steps: 20}
+obstacles:
+  - {recorded: ../recorded/nine_numbers.txt, format: obsmat, fps: 15}
