@@ -3,9 +3,9 @@
 # in a walled corridor) and real recorded pedestrians among the scenes' walls
 # (ETH, HOTEL, ZARA01, ZARA02, UCY students03; ../shared/datasets beside the
 # checkout). MCTS with and without VO at m 10 and 100, the reactive VO planner,
-# vomcts' DWA and NMPC. Contact collisions. 20 seeds per cell: what fits a
-# shared 2-core machine in about 20 minutes while others build (docs/results_crowds.md); the
-# issue asks for 50, which is `seeds: {from: 0, count: 50}` here.
+# vomcts' DWA and NMPC. Contact collisions. 20 seeds per cell (980 episodes,
+# about 15-20 min on one thread of a shared 2-core machine; docs/results_crowds.md);
+# the issue asks for 50, which is `seeds: {from: 0, count: 50}` here.
 #   nice vomcts sweep experiments/crowds.yaml --out runs/crowds --jobs 1 && vomcts report runs/crowds
 name: crowds
 description: paper planners among ORCA, social-force and recorded (ETH/UCY) pedestrians, 20 seeds

@@ -148,9 +148,9 @@ TEST(OrcaWorld, TwentyAgentCircleCrossesWithoutOverlapAndArrives) {
       "     max_speed: 1.0, behaviour: {type: orca, goal_radius: 0.05, sees_robot: false}}\n");
   const double rho = 0.3 * std::sqrt(20 / 0.9);
   const double bound = 4.0 * (2.0 * 4.0 + kPi * rho) / 1.0;
-  // ORCA updates once per macro-step: 0.1 s here. At 0.25 s this knot is
-  // too tight for its linear programs (they become infeasible and agents
-  // overlap by up to 20 cm); docs/simulation.md has the measurement.
+  // At dt 0.1 s the default crowd.update_period (0.1 s) is one update per
+  // step. One update per 0.25 s is too coarse for this knot (see
+  // SeveralCrowdUpdatesPerStepKeepTheDenseCircleApart).
   const int steps = static_cast<int>(std::ceil(bound / 0.1));
   double worst_arrival = 0.0, closest = 1e9;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
