@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "planners/dwa.hpp"
 #include "planners/mcts/mcts.hpp"
+#include "planners/mcts_vo_plus.hpp"
 #include "planners/nmpc.hpp"
 #include "planners/simple.hpp"
 #include "planners/vo/vo_planner.hpp"
@@ -16,6 +17,7 @@ std::deque<PlannerInfo>& mutable_registry() {
     // One line per planner family; each declares its own parameters.
     append_simple_planners(all);
     append_mcts_planners(all);
+    append_mcts_vo_plus_planners(all);
     append_vo_planners(all);
     append_dwa_planners(all);
     append_nmpc_planners(all);

@@ -13,55 +13,19 @@
 
 #include "core/error.hpp"
 #include "planners/registry.hpp"
+#include "tests/planners/oracle_util.hpp"
 #include "tests/planners/snapshot_util.hpp"
 
 namespace vomcts {
 namespace {
 
 using test::add_obstacle;
+using test::brute_score;
+using test::Score;
 using test::paper_problem;
 using test::snapshot_at;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// Minimum over t in [0, 1] of a convex function, by ternary search.
-template <class F>
-double convex_min(F f) {
-  double lo = 0.0, hi = 1.0;
-  for (int k = 0; k < 100; ++k) {
-    const double a = lo + (hi - lo) / 3.0, b = hi - (hi - lo) / 3.0;
-    if (f(a) <= f(b)) hi = b; else lo = a;
-  }
-  return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))});
-}
-
-struct Score {
-  double clearance = kInf;  ///< path vs bodies and walls
-  double margin = kInf;     ///< min(clearance, end point vs inflated discs)
-};
-
-/// The one-step score of `a` from the snapshot alone (every obstacle of these
-/// snapshots is within the 5 m obstacle range).
-Score brute_score(const Snapshot& s, const Action& a) {
-  const Vec2 p = s.robot.position;
-  const Vec2 end = p + a.speed * s.spec().dt * unit(a.heading);
-  const auto at = [&](double t) -> Vec2 { return p + t * (end - p); };
-  const double r = s.robot.radius;
-  Score out;
-  double reachable = kInf;
-  for (const ObstacleView& o : s.obstacles) {
-    const double body = o.radius + r + kVoSlack;
-    const double closest = convex_min([&](double t) { return (at(t) - o.position).norm(); });
-    out.clearance = std::min(out.clearance, closest - body);
-    reachable = std::min(reachable, (end - o.position).norm() - (body + o.max_speed * s.spec().dt));
-  }
-  for (const Segment& w : s.spec().walls)
-    out.clearance = std::min(
-        out.clearance,
-        convex_min([&](double t) { return distance_to_segment(w, at(t)); }) - (r + kVoSlack));
-  out.margin = std::min(out.clearance, reachable);
-  return out;
-}
 
 /// The candidates escape chooses from: the ordinary action set's moving actions.
 std::vector<Action> moving_candidates(const Snapshot& s) {
