@@ -56,7 +56,19 @@ VelocityTracker::Estimate VelocityTracker::estimate(int id, double dt, double ma
   Vec2 v = (b.position - a.position) / ((b.step - a.step) * dt);
   const double speed = v.norm();
   if (speed > max_speed) v *= max_speed / speed;  // the snapshot's bound is known to hold
-  return {v, true};
+  Estimate e{v, true};
+  // The spread: RMS deviation of the per-interval velocities from the estimate.
+  const std::vector<Sample>& t = it->second;
+  if (t.size() >= 3) {
+    double sum2 = 0.0;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      const Vec2 vk = (t[k].position - t[k - 1].position) / ((t[k].step - t[k - 1].step) * dt);
+      sum2 += (vk - v).squaredNorm();
+    }
+    e.spread = std::min(max_speed, std::sqrt(sum2 / static_cast<double>(t.size() - 1)));
+    e.spread_known = true;
+  }
+  return e;
 }
 
 // ---------------------------------------------------------------------------
@@ -99,6 +111,7 @@ class PredictedModel {
       // except when estimation is switched off altogether (the static model).
       spread_[i] = (e.known || s.velocity_window == 0) ? std::min(s.uncertainty_speed, o.max_speed)
                                                         : o.max_speed;
+      if (s.measured_spread && e.spread_known) spread_[i] = e.spread;
       for (int j = 0; j <= levels_; ++j) {
         const double t = j * spec.dt;
         const std::size_t at = j * n_ + i;
@@ -575,6 +588,9 @@ std::vector<ParamSpec> mcts_vo_plus_param_specs() {
                          "estimate (0: none, obstacles static in the model)"),
       ParamSpec::real("uncertainty_speed", 0.05, 0.0, 100.0,
                       "idea 2: m/s, growth of a predicted obstacle disc (capped at its v_max)"),
+      ParamSpec::choice("spread", "fixed", {"fixed", "measured"},
+                        "idea 1: growth of a predicted disc: uncertainty_speed, or the RMS "
+                        "deviation of the obstacle's per-step velocities in the window (>= 2 of them)"),
       ParamSpec::integer("horizon", 5, 1, 1000,
                          "idea 2: steps over which the prediction moves and grows"),
       ParamSpec::choice("tree_vo", "predicted", {"predicted", "observed"},
@@ -625,6 +641,7 @@ PlusSettings plus_settings_from(const Params& p) {
   s.no_safe = no_safe_rule_from_string(p.text("no_safe_rule"));
   s.predicted_reach = p.text("reach_model") == "predicted";
   s.two_step = two_step_from_string(p.text("two_step"));
+  s.measured_spread = p.text("spread") == "measured";
   return s;
 }
 

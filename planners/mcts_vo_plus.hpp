@@ -69,7 +69,8 @@ struct PlusSettings {
   double threat_weight = 0.0;       ///< reward subtracted per simulated step within that reach
   NoSafeRule no_safe = NoSafeRule::search;
   bool predicted_reach = true;
-  TwoStep two_step = TwoStep::predicted;  ///< time to reach along the estimate (else at v_max, straight)
+  TwoStep two_step = TwoStep::predicted;
+  bool measured_spread = false;  ///< spread from the tracker (else uncertainty_speed)  ///< time to reach along the estimate (else at v_max, straight)
 };
 
 /// Reads PlusSettings from parameters declared by mcts_vo_plus_param_specs().
@@ -83,6 +84,8 @@ class VelocityTracker {
   struct Estimate {
     Vec2 velocity = Vec2::Zero();  ///< m/s
     bool known = false;            ///< at least two observations in the window
+    double spread = 0.0;           ///< m/s, RMS deviation of the per-step velocities from `velocity`
+    bool spread_known = false;     ///< at least three observations (two velocities)
   };
   void reset() { tracks_.clear(); }
   /// Records the snapshot's positions (a step at or before the last one seen
