@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -83,10 +84,13 @@ std::vector<Result>& results() {
   return r;
 }
 
-void bench_planner(benchmark::State& state, const std::string& name, int simulations) {
+/// `label` names the row (default: the planner); `sets` ("k=v") over the defaults.
+void bench_planner(benchmark::State& state, const std::string& name, int simulations,
+                   const std::string& label = "", const std::vector<std::string>& sets = {}) {
   const SnapshotSet& set = snapshot_set();
   Params params = default_params(name);
   if (simulations > 0) params.set("simulations", std::to_string(simulations));
+  for (const std::string& a : sets) params.set_assignment(a);
   const auto planner = make_planner(name, params);
   std::vector<double> times, cpu_times;
   std::uint64_t i = 0;
@@ -110,10 +114,11 @@ void bench_planner(benchmark::State& state, const std::string& name, int simulat
   state.counters["snapshots"] = static_cast<double>(set.snapshots.size());
   // Google Benchmark calls this several times while it sizes the run: the
   // last (longest) call is the one to keep.
-  const Result r{name, simulations, wall, cpu};
+  const std::string row = label.empty() ? name : label;
+  const Result r{row, simulations, wall, cpu};
   auto& all = results();
   const auto same = std::find_if(all.begin(), all.end(), [&](const Result& x) {
-    return x.planner == name && x.m == simulations;
+    return x.planner == row && x.m == simulations;
   });
   if (same == all.end()) all.push_back(r);
   else *same = r;
@@ -144,6 +149,29 @@ int main(int argc, char** argv) {
                                    [p, m](benchmark::State& s) { bench_planner(s, p, m); })
           ->Unit(benchmark::kMicrosecond)
           ->MinTime(1.0);
+  // mcts_vo_plus (docs/mcts_vo_plus.md) at its defaults, then at m 50 with one
+  // idea switched off per row: the planning-time cost of each idea. The
+  // snapshots come in episode order, so the velocity tracker has a history.
+  for (const int m : {20, 50, 100, 400})
+    benchmark::RegisterBenchmark(("mcts_vo_plus/m=" + std::to_string(m)).c_str(),
+                                 [m](benchmark::State& s) { bench_planner(s, "mcts_vo_plus", m); })
+        ->Unit(benchmark::kMicrosecond)
+        ->MinTime(1.0);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> ablation = {
+      {"mcts_vo_plus-none",
+       {"velocity_window=0", "uncertainty_speed=0", "tree_vo=observed", "trap_penalty=0",
+        "no_safe_rule=stop", "two_step=off"}},
+      {"mcts_vo_plus-without_1", {"velocity_window=0"}},
+      {"mcts_vo_plus-without_2", {"uncertainty_speed=0", "tree_vo=observed", "trap_penalty=0"}},
+      {"mcts_vo_plus-without_3", {"no_safe_rule=stop", "two_step=off"}},
+  };
+  for (const auto& [label, sets] : ablation)
+    benchmark::RegisterBenchmark((label + "/m=50").c_str(),
+                                 [label, sets](benchmark::State& s) {
+                                   bench_planner(s, "mcts_vo_plus", 50, label, sets);
+                                 })
+        ->Unit(benchmark::kMicrosecond)
+        ->MinTime(1.0);
   benchmark::RegisterBenchmark("vo_planner", [](benchmark::State& s) {
     bench_planner(s, "vo_planner", 0);
   })->Unit(benchmark::kMicrosecond)->MinTime(0.5);
