@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "planners/mcts/mcts.hpp"
 #include "planners/mcts/model.hpp"
 #include "planners/vo/escape.hpp"
 
@@ -132,13 +133,8 @@ class PredictedModel {
     distance_scale_ = spec.distance_scale();
     threat_weight_ = s.evade_time > 0.0 ? s.threat_weight : 0.0;
     interior_walls_.clear();
-    const auto on_border = [&](const Segment& w) {
-      const auto same = [](double a, double b, double c) { return a == c && b == c; };
-      return same(w.a.x(), w.b.x(), map_.min.x()) || same(w.a.x(), w.b.x(), map_.max.x()) ||
-             same(w.a.y(), w.b.y(), map_.min.y()) || same(w.a.y(), w.b.y(), map_.max.y());
-    };
     for (const Segment& w : spec.walls)
-      if (!on_border(w)) interior_walls_.push_back(w);
+      if (!on_map_border(w, map_)) interior_walls_.push_back(w);
   }
 
   /// One simulated step k (1 = the first from the snapshot), §1's reward in
@@ -574,15 +570,18 @@ PlanResult MctsVoPlusPlanner::plan(const Snapshot& snapshot, Rng& rng) {
 }
 
 std::vector<ParamSpec> mcts_vo_plus_param_specs() {
-  std::vector<ParamSpec> specs = {
-      ParamSpec::integer("simulations", 50, 1, 10000000, "m: simulations per step"),
-      ParamSpec::real("c", 10.0, 0.0, 1e9, "UCB1 exploration constant"),
-      ParamSpec::real("gamma", 0.7, 0.0, 1.0, "discount of simulated returns"),
-      ParamSpec::integer("depth", 5, 1, 100000, "steps per simulation: tree depth + rollout"),
-      ParamSpec::real("epsilon", 0.2, 0.0, 1.0,
-                      "rollout: probability of a uniform instead of a goal-directed action"),
-      ParamSpec::real("rollout_half_width", 1.0, 0.0, kPi,
-                      "rollout: rad, goal-directed headings lie within goal direction +- this"),
+  // The MCTS and VO parameters of mcts_vo_tree, declared once there; this
+  // planner's defaults differ for m and depth (chosen on paper.yaml seeds
+  // 100..199), and it has no model_growth (its own moving model replaces it),
+  // no time_budget and no vo_fallback (no_safe_rule replaces it).
+  std::vector<ParamSpec> specs;
+  for (ParamSpec& p : mcts_param_specs()) {
+    if (p.name == "model_growth" || p.name == "time_budget" || p.name == "vo_fallback") continue;
+    if (p.name == "simulations") p.default_value = "50";
+    if (p.name == "depth") p.default_value = "5";
+    specs.push_back(std::move(p));
+  }
+  const std::vector<ParamSpec> own = {
       ParamSpec::integer("velocity_window", 3, 0, 1000,
                          "idea 1: steps of position history per obstacle id for its velocity "
                          "estimate (0: none, obstacles static in the model)"),
@@ -613,8 +612,7 @@ std::vector<ParamSpec> mcts_vo_plus_param_specs() {
                         "idea 3: keep the root's VO-safe actions after which a VO-safe step "
                         "exists (worst case: discs grown by v_max; predicted: at the estimate)"),
   };
-  for (ParamSpec& p : vo_param_specs())
-    if (p.name != "vo_fallback") specs.push_back(std::move(p));  // no_safe_rule replaces it
+  specs.insert(specs.end(), own.begin(), own.end());
   return specs;
 }
 

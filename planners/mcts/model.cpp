@@ -2,14 +2,11 @@
 
 namespace vomcts {
 
-namespace {
-/// A wall lying along one side of the map: the bounds check stands for it.
-bool on_border(const Segment& w, const Bounds& map) {
+bool on_map_border(const Segment& w, const Bounds& map) {
   const auto same = [](double a, double b, double c) { return a == c && b == c; };
   return same(w.a.x(), w.b.x(), map.min.x()) || same(w.a.x(), w.b.x(), map.max.x()) ||
          same(w.a.y(), w.b.y(), map.min.y()) || same(w.a.y(), w.b.y(), map.max.y());
 }
-}  // namespace
 
 void PlanningModel::build(const Snapshot& snapshot, double obstacle_range, double growth,
                           int max_step) {
@@ -41,7 +38,7 @@ void PlanningModel::build(const Snapshot& snapshot, double obstacle_range, doubl
   }
   interior_walls_.clear();
   for (const Segment& w : spec.walls)
-    if (!on_border(w, spec.map)) interior_walls_.push_back(w);
+    if (!on_map_border(w, spec.map)) interior_walls_.push_back(w);
   map_ = spec.map;
   limits_ = spec.robot_limits;
   goal_ = spec.goal;

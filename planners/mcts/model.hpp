@@ -22,6 +22,9 @@
 
 namespace vomcts {
 
+/// A wall lying along one side of the map: the bounds check stands for it.
+bool on_map_border(const Segment& wall, const Bounds& map);
+
 /// What one simulated step did.
 struct StepOutcome {
   double reward = 0.0;
