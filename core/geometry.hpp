@@ -26,6 +26,24 @@ inline Vec2 unit(double heading) { return {std::cos(heading), std::sin(heading)}
 
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// The one disc-contact convention of the world and every planner: two discs
+/// whose centres lie `distance` apart touch, and so collide, when distance <=
+/// `contact`, the sum of their radii (closed discs: touching counts, as a
+/// Box2D contact does). Squared distances, so hot loops need no sqrt.
+constexpr bool discs_touch_squared(double distance_squared, double contact) {
+  return distance_squared <= contact * contact;
+}
+inline bool discs_touch(const Vec2& a, const Vec2& b, double contact) {
+  return discs_touch_squared((a - b).squaredNorm(), contact);
+}
+
+/// The one obstacle-range convention of the planners: an obstacle is
+/// considered when its centre lies within `range` of the robot's, the
+/// boundary included; range 0 cuts nothing (every obstacle is considered).
+inline bool within_obstacle_range(const Vec2& robot, const Vec2& obstacle, double range) {
+  return range <= 0.0 || (obstacle - robot).squaredNorm() <= range * range;
+}
+
 /// A wall: a line segment from a to b, in metres.
 struct Segment {
   Vec2 a = Vec2::Zero();

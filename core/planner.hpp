@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/action.hpp"
@@ -31,10 +32,53 @@ struct RootActionStat {
   int visits = 0;    ///< simulations through it
 };
 
+/// The name of one per-step planner statistic. Built-in planners declare
+/// theirs once as constants (planners/stat_keys.hpp) that writers and readers
+/// share, so a misspelt key is a compile error; the constructor is explicit
+/// so that a bare string literal cannot pass for a declared key.
+struct StatKey {
+  constexpr explicit StatKey(std::string_view key) : name(key) {}
+  std::string_view name;
+};
+
+/// A planner's named statistics of one decision, the record's per-step
+/// "scalars". Reading a key that was not written throws (naming it and the
+/// keys present) instead of returning a silent 0, as std::map::operator[]
+/// would; `find` is the explicit "maybe".
+class StatScalars {
+ public:
+  using Map = std::map<std::string, double, std::less<>>;
+  void set(StatKey key, double value) { values_.insert_or_assign(std::string(key.name), value); }
+  /// The value of `key`; throws vomcts::Error when it is absent.
+  double at(StatKey key) const;
+  /// The value of `key`, or nullptr when it is absent.
+  const double* find(StatKey key) const {
+    const auto it = values_.find(key.name);
+    return it == values_.end() ? nullptr : &it->second;
+  }
+  bool contains(StatKey key) const { return values_.count(key.name) != 0; }
+  bool empty() const { return values_.empty(); }
+  std::size_t size() const { return values_.size(); }
+  /// Every statistic by name, in name order (what the record stores).
+  const Map& values() const { return values_; }
+  /// Rebuilds from stored names (a record read back); names are as written.
+  static StatScalars from_values(Map values) {
+    StatScalars s;
+    s.values_ = std::move(values);
+    return s;
+  }
+  /// Removes the non-finite values; returns their names.
+  std::vector<std::string> drop_non_finite();
+  bool operator==(const StatScalars& other) const { return values_ == other.values_; }
+
+ private:
+  Map values_;
+};
+
 /// What a planner reports about one decision. `scalars` is the "small map"
 /// stored per step in the record; the vectors feed the renderer's overlays.
 struct PlanStats {
-  std::map<std::string, double> scalars;
+  StatScalars scalars;
   std::vector<AngleInterval> safe_forward;   ///< VO-safe headings at v_max, if computed
   std::vector<AngleInterval> safe_backward;  ///< VO-safe action headings at the backward speed (the robot moves along heading + pi)
   bool vo_computed = false;                  ///< the two lists above are meaningful

@@ -2,7 +2,8 @@
 # seeded episodes of the paper domain with the paper's robot (heading_jump),
 # a TurtleBot3-limited unicycle and the same robot as a differential drive
 # (scenarios/paper_unicycle.yaml, paper_diff_drive.yaml). The MCTS variants
-# at m 20 and 100; NMPC supports heading_jump only and is left out.
+# at m 20 and 100; nmpc on every model (its prediction model is the robot's
+# own: docs/baselines.md); nmpc_reference is the paper's robot's only.
 #   vomcts sweep experiments/robots.yaml --out runs/robots && vomcts report runs/robots
 name: robots
 description: paper planners x heading_jump / unicycle / diff_drive on the paper domain, 50 seeds
@@ -23,6 +24,7 @@ planners:
   - vo_planner
   - {name: dwa, label: dwa_reference, params: {cost: reference}}
   - dwa
+  - nmpc
   - straight
 report:
   x: simulations
@@ -30,4 +32,4 @@ report:
   figures:
     - name: comparison
       title: "Robot models"
-      planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout, vo_planner, dwa]
+      planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout, vo_planner, dwa, nmpc]

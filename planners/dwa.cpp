@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/kinematics.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 
@@ -83,7 +84,7 @@ double swept_clearance(const Snapshot& s, const Vec2& a, const Vec2& b, double g
 bool reference_point_collides(const Snapshot& s, const Vec2& p) {
   const double r = s.robot.radius;
   for (const ObstacleView& o : s.obstacles)
-    if ((p - o.position).squaredNorm() <= (r + o.radius) * (r + o.radius)) return true;
+    if (discs_touch(p, o.position, r + o.radius)) return true;
   if (!s.spec().map.contains_disc(p, r)) return true;
   for (const Segment& w : s.spec().walls)
     if (distance_to_segment(w, p) <= r) return true;
@@ -180,13 +181,13 @@ class DwaPlanner final : public Planner {
       r.action.heading = wrap_angle(s.robot.heading + best.yaw_rate * dt);
     }
     auto& sc = r.stats.scalars;
-    sc["candidates"] = static_cast<double>(speeds.size() * yaw_rates.size());
-    sc["feasible"] = feasible;
-    sc["cost"] = std::isfinite(best.cost) ? best.cost : 0.0;
-    sc["yaw_rate"] = best.yaw_rate;
-    sc["stuck"] = stuck ? 1.0 : 0.0;
-    sc["boxed_in"] = boxed_in ? 1.0 : 0.0;
-    if (classic) sc["clearance"] = std::isfinite(best.clearance) ? best.clearance : -1.0;
+    sc.set(plan_stat::candidates, static_cast<double>(speeds.size() * yaw_rates.size()));
+    sc.set(plan_stat::feasible, feasible);
+    sc.set(plan_stat::cost, std::isfinite(best.cost) ? best.cost : 0.0);
+    sc.set(plan_stat::yaw_rate, best.yaw_rate);
+    sc.set(plan_stat::stuck, stuck ? 1.0 : 0.0);
+    sc.set(plan_stat::boxed_in, boxed_in ? 1.0 : 0.0);
+    if (classic) sc.set(plan_stat::clearance, std::isfinite(best.clearance) ? best.clearance : -1.0);
     return r;
   }
 

@@ -1,4 +1,5 @@
 #include "planners/nmpc.hpp"
+#include "planners/stat_keys.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -105,9 +106,10 @@ std::vector<double> straight_line_controls(const Snapshot& s, int horizon, doubl
 /// Runs `opt` from x, then turns the best feasible point it evaluated into
 /// the action and the per-step statistics. When no evaluated point was
 /// feasible, x (limited to v_max) serves, priced by `cost`.
-template <typename Cost>
-PlanResult solve_and_act(const Snapshot& s, nlopt::opt& opt, std::vector<double> x, BestPoint& best,
-                         const Cost& cost, double v_max, std::chrono::steady_clock::time_point t0) {
+template <typename Cost, typename ToAction>
+PlanResult solve_and_act(nlopt::opt& opt, std::vector<double> x, BestPoint& best, const Cost& cost,
+                         const ToAction& to_action, double v_max,
+                         std::chrono::steady_clock::time_point t0) {
   bool done = false;
   try {
     double f = 0.0;
@@ -121,13 +123,13 @@ PlanResult solve_and_act(const Snapshot& s, nlopt::opt& opt, std::vector<double>
     best.f = cost(x.data());
   }
   PlanResult r;
-  r.action = control_to_action(s, {best.x[0], best.x[1]});
+  r.action = to_action(best.x);
   auto& sc = r.stats.scalars;
-  sc["iterations"] = best.evaluations;
-  sc["final_cost"] = best.f;
-  sc["converged"] = done ? 1.0 : 0.0;
-  sc["violation"] = std::isfinite(best.violation) ? best.violation : 0.0;
-  sc["solve_time"] = seconds_since(t0);
+  sc.set(plan_stat::iterations, best.evaluations);
+  sc.set(plan_stat::final_cost, best.f);
+  sc.set(plan_stat::converged, done ? 1.0 : 0.0);
+  sc.set(plan_stat::violation, std::isfinite(best.violation) ? best.violation : 0.0);
+  sc.set(plan_stat::solve_time, seconds_since(t0));
   return r;
 }
 
@@ -169,6 +171,28 @@ void speed_constraints(unsigned m, double* result, unsigned n, const double* x, 
   }
 }
 
+struct RateContext {
+  const NmpcRateObjective* objective = nullptr;
+  BestPoint best;
+};
+
+double rate_objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<RateContext*>(data);
+  const double f = (*c->objective)(x, grad);
+  c->best.offer(x, static_cast<int>(n), f, c->objective->violation(x));
+  return f;
+}
+
+void rate_clearance_constraints(unsigned, double* result, unsigned, const double* x, double* grad,
+                                void* data) {
+  static_cast<RateContext*>(data)->objective->constraints(x, result, grad);
+}
+
+void rate_limit_constraints(unsigned, double* result, unsigned, const double* x, double* grad,
+                            void* data) {
+  static_cast<RateContext*>(data)->objective->rate_constraints(x, result, grad);
+}
+
 /// The executed step is not u_0 when u_0 points outside the turning window
 /// (control_to_action clamps the heading): that step was never checked. Slow
 /// it down until it violates the first step's constraints no more than the
@@ -196,13 +220,43 @@ bool shield(const Snapshot& s, const NmpcObjective& objective, const Vec2& u0, A
   return true;
 }
 
+/// The previous plan (variables U of `objective`'s blocks) shifted by one
+/// step, its last control repeated: the warm start.
+template <typename Objective>
+std::vector<double> shifted_by_one_step(const Objective& objective, const std::vector<double>& previous) {
+  std::vector<double> steps;
+  objective.expand(previous.data(), steps);
+  steps.erase(steps.begin(), steps.begin() + 2);
+  steps.push_back(steps[steps.size() - 2]);
+  steps.push_back(steps[steps.size() - 2]);
+  return objective.contract(steps);
+}
+
+/// Evaluates every start through `evaluate` (which offers it to `best`: each
+/// start is a candidate answer too, SLSQP may only make it worse) and returns
+/// the kind of the best one: 0 the first, 2 the last, 1 one between (the warm start).
+template <typename Evaluate>
+int choose_start(const std::vector<std::vector<double>>& starts, const BestPoint& best,
+                 const Evaluate& evaluate, std::size_t& chosen) {
+  chosen = 0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const double before = best.f;
+    const double before_v = best.violation;
+    evaluate(starts[i]);
+    if (better(best.f, best.violation, before, before_v)) chosen = i;
+  }
+  return chosen == 0 ? 0 : (chosen + 1 == starts.size() ? 2 : 1);
+}
+
 class NmpcPlanner final : public Planner {
  public:
   explicit NmpcPlanner(const NmpcSettings& settings) : settings_(settings) {}
   const std::string& name() const override { return name_; }
   void reset() override { previous_.clear(); }
+  bool supports(Kinematics) const override { return true; }
 
   PlanResult plan(const Snapshot& s, Rng& rng) override {
+    if (s.spec().robot_limits.model != Kinematics::heading_jump) return plan_rates(s);
     const auto t0 = std::chrono::steady_clock::now();
     const NmpcObjective objective(s, settings_);
     const int n = objective.size();
@@ -217,27 +271,17 @@ class NmpcPlanner final : public Planner {
     starts.push_back(objective.contract(
         straight_line_controls(s, settings_.horizon, settings_.cold_start_noise, rng)));
     if (static_cast<int>(previous_.size()) == n) {
-      std::vector<double> steps;
-      objective.expand(previous_.data(), steps);
-      steps.erase(steps.begin(), steps.begin() + 2);
-      steps.push_back(steps[steps.size() - 2]);
-      steps.push_back(steps[steps.size() - 2]);
-      starts.push_back(objective.contract(steps));
+      starts.push_back(shifted_by_one_step(objective, previous_));
       limit_speeds(starts.back(), v_max);
     }
     starts.emplace_back(n, 0.0);
     SlsqpContext ctx;
     ctx.objective = &objective;
     ctx.v_max = v_max;
-    // Every start is a candidate answer too: SLSQP may only make it worse.
     std::size_t chosen = 0;
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      const double before = ctx.best.f;
-      const double before_v = ctx.best.violation;
-      slsqp_objective(static_cast<unsigned>(n), starts[i].data(), nullptr, &ctx);
-      if (better(ctx.best.f, ctx.best.violation, before, before_v)) chosen = i;
-    }
-    const int start_kind = chosen == 0 ? 0 : (chosen + 1 == starts.size() ? 2 : 1);
+    const int start_kind = choose_start(starts, ctx.best, [&](const std::vector<double>& x) {
+      slsqp_objective(static_cast<unsigned>(n), x.data(), nullptr, &ctx);
+    }, chosen);
     std::vector<double> x = starts[chosen];
 
     nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
@@ -251,13 +295,66 @@ class NmpcPlanner final : public Planner {
     opt.set_maxeval(settings_.max_evaluations);
     if (settings_.time_budget > 0.0) opt.set_maxtime(settings_.time_budget);
     opt.set_ftol_rel(settings_.tolerance);
-    PlanResult r = solve_and_act(s, opt, std::move(x), ctx.best,
-                                 [&](const double* u) { return objective(u, nullptr); }, v_max, t0);
+    PlanResult r = solve_and_act(
+        opt, std::move(x), ctx.best, [&](const double* u) { return objective(u, nullptr); },
+        [&](const std::vector<double>& u) { return control_to_action(s, {u[0], u[1]}); }, v_max, t0);
     previous_ = ctx.best.x;
-    r.stats.scalars["shielded"] =
-        shield(s, objective, Vec2(previous_[0], previous_[1]), r.action) ? 1.0 : 0.0;
-    r.stats.scalars["warm_start"] = start_kind == 1 ? 1.0 : 0.0;
-    r.stats.scalars["start"] = start_kind;  // 0 straight line, 1 warm, 2 standing still
+    const bool shielded = shield(s, objective, Vec2(previous_[0], previous_[1]), r.action);
+    r.stats.scalars.set(plan_stat::shielded, shielded ? 1.0 : 0.0);
+    r.stats.scalars.set(plan_stat::warm_start, start_kind == 1 ? 1.0 : 0.0);
+    r.stats.scalars.set(plan_stat::start, start_kind);  // 0 straight line, 1 warm, 2 standing still
+    return r;
+  }
+
+  /// The rate models (unicycle, diff_drive): the same solve over the model's
+  /// own commands, NmpcRateObjective. Starts: steering for the goal, the
+  /// previous plan shifted, braking; no shield is needed, since the first
+  /// block's bounds are the window the world enforces.
+  PlanResult plan_rates(const Snapshot& s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const NmpcRateObjective objective(s, settings_);
+    const int n = objective.size();
+    const auto clamp_to_bounds = [&](std::vector<double>& x) {
+      for (int i = 0; i < n; ++i) x[i] = std::clamp(x[i], objective.lower()[i], objective.upper()[i]);
+    };
+    std::vector<std::vector<double>> starts;
+    starts.push_back(objective.contract(objective.steer_to_goal()));
+    if (static_cast<int>(previous_.size()) == n) starts.push_back(shifted_by_one_step(objective, previous_));
+    starts.push_back(objective.contract(objective.braking()));
+    for (std::vector<double>& x : starts) clamp_to_bounds(x);
+
+    RateContext ctx;
+    ctx.objective = &objective;
+    std::size_t chosen = 0;
+    const int start_kind = choose_start(starts, ctx.best, [&](const std::vector<double>& x) {
+      rate_objective(static_cast<unsigned>(n), x.data(), nullptr, &ctx);
+    }, chosen);
+
+    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+    opt.set_lower_bounds(objective.lower());
+    opt.set_upper_bounds(objective.upper());
+    opt.set_min_objective(rate_objective, &ctx);
+    if (objective.rate_constraint_count() > 0)
+      opt.add_inequality_mconstraint(rate_limit_constraints, &ctx,
+                                     std::vector<double>(objective.rate_constraint_count(), 1e-10));
+    if (objective.constraint_count() > 0)
+      opt.add_inequality_mconstraint(rate_clearance_constraints, &ctx,
+                                     std::vector<double>(objective.constraint_count(), 1e-10));
+    opt.set_maxeval(settings_.max_evaluations);
+    if (settings_.time_budget > 0.0) opt.set_maxtime(settings_.time_budget);
+    opt.set_ftol_rel(settings_.tolerance);
+    PlanResult r = solve_and_act(
+        opt, starts[chosen], ctx.best, [&](const double* u) { return objective(u, nullptr); },
+        [&](const std::vector<double>& u) {
+          // Within the bounds to rounding; the world's clamp settles the last bit.
+          return enforce_limits(objective.first_action(u.data()), s.robot, s.spec().robot_limits,
+                                s.spec().dt)
+              .executed;
+        },
+        kInfinity, t0);
+    previous_ = ctx.best.x;
+    r.stats.scalars.set(plan_stat::warm_start, start_kind == 1 ? 1.0 : 0.0);
+    r.stats.scalars.set(plan_stat::start, start_kind);  // 0 steering for the goal, 1 warm, 2 braking
     return r;
   }
 
@@ -331,8 +428,10 @@ class NmpcReferencePlanner final : public Planner {
     // from this step's Rng makes the solve a function of (snapshot, seed) even
     // with episodes on several threads, and needs no lock.
     nlopt::srand(rng.next_u64());
-    return solve_and_act(s, opt, std::move(x), ctx.best,
-                         [&](const double* u) { return objective(u); }, kInfinity, t0);
+    return solve_and_act(
+        opt, std::move(x), ctx.best, [&](const double* u) { return objective(u); },
+        [&](const std::vector<double>& u) { return control_to_action(s, {u[0], u[1]}); }, kInfinity,
+        t0);
   }
 
  private:
@@ -415,7 +514,7 @@ ReferenceSettings reference_settings_from(const Params& p) {
 std::vector<NmpcDisc> nmpc_discs(const Snapshot& s, double range, double margin) {
   std::vector<NmpcDisc> discs;
   for (const ObstacleView& o : s.obstacles) {
-    if (range > 0.0 && (o.position - s.robot.position).norm() >= range) continue;
+    if (!within_obstacle_range(s.robot.position, o.position, range)) continue;
     discs.push_back({o.position, s.robot.radius + o.radius + margin, o.max_speed});
   }
   return discs;
@@ -438,17 +537,15 @@ Action control_to_action(const Snapshot& s, const Vec2& u0) {
   return {speed * std::max(0.0, std::cos(wanted - turn)), wrap_angle(s.robot.heading + turn)};
 }
 
-// ------------------------------------------------------------ NmpcObjective
+// ---------------------------------------------------------------- NmpcTerms
 
-NmpcObjective::NmpcObjective(const Snapshot& s, const NmpcSettings& settings)
+NmpcTerms::NmpcTerms(const Snapshot& s, const NmpcSettings& settings)
     : horizon_(settings.horizon),
       controls_(settings.controls > 0 ? std::min(settings.controls, settings.horizon)
                                       : settings.horizon),
       dt_(s.spec().dt),
-      start_(s.robot.position),
       goal_(s.spec().goal),
       inv_distance_scale_(1.0 / s.spec().distance_scale()),
-      gamma_(settings.gamma),
       discount_penalties_(settings.discount_penalties),
       collision_weight_(settings.collision_weight),
       wall_weight_(settings.wall_weight),
@@ -465,71 +562,56 @@ NmpcObjective::NmpcObjective(const Snapshot& s, const NmpcSettings& settings)
     block_[k] = k < fine ? k : fine + static_cast<int>((static_cast<long>(k - fine) * coarse) / rest);
 
   // Only what the robot can reach by step k can be violated there.
+  const Vec2 start = s.robot.position;
+  // The paper's robot never reverses under NMPC (control_to_action); a rate
+  // model may, as fast as its limits let it.
+  const double top_speed = s.spec().robot_limits.model == Kinematics::heading_jump
+                               ? s.robot.max_speed
+                               : std::max(s.robot.max_speed, -s.robot.min_speed);
   const int hard = std::min(settings.constraint_steps, horizon_);
   for (int k = 0; k < hard; ++k) {
-    const double reach = s.robot.max_speed * (k + 1) * dt_;
+    const double reach = top_speed * (k + 1) * dt_;
     const double walked = std::min((k + 1) * dt_, inflation_time_);
     for (std::size_t j = 0; j < discs_.size(); ++j) {
       const double contact = discs_[j].radius + discs_[j].max_speed * walked;
-      if ((discs_[j].center - start_).norm() - reach < contact)
+      if ((discs_[j].center - start).norm() - reach < contact)
         constraints_.push_back({k, static_cast<int>(j), false, contact});
     }
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      if (distance_to_segment(walls_[w], start_) - reach < wall_contact_)
+      if (distance_to_segment(walls_[w], start) - reach < wall_contact_)
         constraints_.push_back({k, static_cast<int>(w), true, wall_contact_});
   }
 }
 
-Vec2 NmpcObjective::nearest(const Clearance& c, const Vec2& p) const {
+Vec2 NmpcTerms::nearest(const Clearance& c, const Vec2& p) const {
   return c.wall ? closest_point(walls_[c.index], p) : discs_[c.index].center;
 }
 
-double NmpcObjective::first_step_violation(const Vec2& p1) const {
-  double worst = 0.0;
-  for (const Clearance& c : constraints_) {
-    if (c.step != 0) continue;
-    const double v = c.contact * c.contact - (p1 - nearest(c, p1)).squaredNorm();
-    worst = std::max(worst, c.wall ? kWallViolationWeight * v : v);
-  }
-  return worst;
+double NmpcTerms::constraint(int i, const Vec2& p, Vec2* dc_dp) const {
+  const Clearance& c = constraints_[i];
+  const Vec2 off = p - nearest(c, p);
+  // d|p - q|^2/dp = 2 (p - q), also for a segment's moving closest point.
+  if (dc_dp) *dc_dp = -2.0 * off;
+  return c.contact * c.contact - off.squaredNorm();
 }
 
-void NmpcObjective::constraints(const double* U, double* result, double* grad) const {
-  expand(U, steps_);
-  integrate_positions(start_, dt_, steps_.data(), horizon_, positions_);
-  const std::size_t n = static_cast<std::size_t>(size());
-  if (grad) std::fill(grad, grad + constraints_.size() * n, 0.0);
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Clearance& c = constraints_[i];
-    const Vec2& p = positions_[c.step];
-    const Vec2 off = p - nearest(c, p);
-    result[i] = c.contact * c.contact - off.squaredNorm();
-    if (!grad) continue;
-    // d|p - q|^2/dp = 2 (p - q), also for a segment's moving closest point;
-    // p_{k+1} moves by t_s per unit of every u_0..u_k.
-    const Vec2 g = -2.0 * dt_ * off;
-    double* row = grad + i * n;
-    for (int step = 0; step <= c.step; ++step) {
-      row[2 * block_[step]] += g.x();
-      row[2 * block_[step] + 1] += g.y();
-    }
-  }
-}
-
-double NmpcObjective::violation(const double* U) const {
-  if (constraints_.empty()) return 0.0;
-  std::vector<double> c(constraints_.size());
-  constraints(U, c.data(), nullptr);
+double NmpcTerms::weighted_violation(int i, double c) const {
   // A wall is where it is; an obstacle's grown disc is where it might be. When
   // nothing clears everything, the least violating plan must not buy room
   // from a possible obstacle by driving into a wall.
+  return constraints_[i].wall ? kWallViolationWeight * c : c;
+}
+
+double NmpcTerms::first_step_violation(const Vec2& p1) const {
   double worst = 0.0;
-  for (std::size_t i = 0; i < c.size(); ++i)
-    worst = std::max(worst, constraints_[i].wall ? kWallViolationWeight * c[i] : c[i]);
+  for (int i = 0; i < constraint_count(); ++i) {
+    if (constraints_[i].step != 0) continue;
+    worst = std::max(worst, weighted_violation(i, constraint(i, p1, nullptr)));
+  }
   return worst;
 }
 
-void NmpcObjective::expand(const double* U, std::vector<double>& u) const {
+void NmpcTerms::expand(const double* U, std::vector<double>& u) const {
   u.resize(2 * static_cast<std::size_t>(horizon_));
   for (int k = 0; k < horizon_; ++k) {
     u[2 * k] = U[2 * block_[k]];
@@ -537,8 +619,8 @@ void NmpcObjective::expand(const double* U, std::vector<double>& u) const {
   }
 }
 
-std::vector<double> NmpcObjective::contract(const std::vector<double>& u) const {
-  std::vector<double> U(static_cast<std::size_t>(size()), 0.0);
+std::vector<double> NmpcTerms::contract(const std::vector<double>& u) const {
+  std::vector<double> U(2 * static_cast<std::size_t>(controls_), 0.0);
   std::vector<int> count(static_cast<std::size_t>(controls_), 0);
   for (int k = 0; k < horizon_; ++k) {
     U[2 * block_[k]] += u[2 * k];
@@ -552,42 +634,80 @@ std::vector<double> NmpcObjective::contract(const std::vector<double>& u) const 
   return U;
 }
 
-double NmpcObjective::operator()(const double* U, double* grad) const {
-  expand(U, steps_);
-  integrate_positions(start_, dt_, steps_.data(), horizon_, positions_);
-  if (grad) gradients_.assign(static_cast<std::size_t>(horizon_), Vec2::Zero());
-  double cost = 0.0;
-  double discount = 1.0;  // gamma^(k-1) for p_k
+void NmpcTerms::add_position_cost(int k, const Vec2& p, double discount, double& cost, Vec2* g) const {
   // One logistic penalty weight * s(kappa (d - contact)) of a point at
   // distance d along `away` (unit, from the obstacle to the point).
-  const auto penalty = [&](double weight, double d, double contact, const Vec2& away, Vec2* g) {
+  const auto penalty = [&](double weight, double d, double contact, const Vec2& away) {
     const double sig = logistic(kappa_ * (d - contact));
     if (g) *g -= weight * sig * (1.0 - sig) * kappa_ * away;
     return weight * sig;
   };
-  for (int k = 0; k < horizon_; ++k) {
-    const Vec2& p = positions_[k];
-    Vec2* g = grad ? &gradients_[k] : nullptr;
-    const Vec2 e = p - goal_;
-    const double smooth = std::sqrt(e.squaredNorm() + kGoalSmoothing * kGoalSmoothing);
-    cost += discount * (smooth - kGoalSmoothing) * inv_distance_scale_;
-    if (g) *g += discount * inv_distance_scale_ / smooth * e;
+  const Vec2 e = p - goal_;
+  const double smooth = std::sqrt(e.squaredNorm() + kGoalSmoothing * kGoalSmoothing);
+  cost += discount * (smooth - kGoalSmoothing) * inv_distance_scale_;
+  if (g) *g += discount * inv_distance_scale_ / smooth * e;
 
-    const double pw = discount_penalties_ ? discount : 1.0;
-    const double walked = std::min((k + 1) * dt_, inflation_time_);  // s, for p_{k+1}
-    for (const NmpcDisc& disc : discs_) {
-      const Vec2 off = p - disc.center;
-      const double d = off.norm();
-      // At d = 0 the direction is undefined; the gradient there is taken as 0.
-      const Vec2 away = d > 1e-12 ? Vec2(off / d) : Vec2(Vec2::Zero());
-      cost += penalty(pw * collision_weight_, d, disc.radius + disc.max_speed * walked, away, g);
+  const double pw = discount_penalties_ ? discount : 1.0;
+  const double walked = std::min((k + 1) * dt_, inflation_time_);  // s, for p_{k+1}
+  for (const NmpcDisc& disc : discs_) {
+    const Vec2 off = p - disc.center;
+    const double d = off.norm();
+    // At d = 0 the direction is undefined; the gradient there is taken as 0.
+    const Vec2 away = d > 1e-12 ? Vec2(off / d) : Vec2(Vec2::Zero());
+    cost += penalty(pw * collision_weight_, d, disc.radius + disc.max_speed * walked, away);
+  }
+  for (const Segment& w : walls_) {
+    const Vec2 off = p - closest_point(w, p);
+    const double d = off.norm();
+    const Vec2 away = d > 1e-12 ? Vec2(off / d) : Vec2(Vec2::Zero());
+    cost += penalty(pw * wall_weight_, d, wall_contact_, away);
+  }
+}
+
+// ------------------------------------------------------------ NmpcObjective
+
+NmpcObjective::NmpcObjective(const Snapshot& s, const NmpcSettings& settings)
+    : terms_(s, settings), gamma_(settings.gamma), dt_(s.spec().dt), start_(s.robot.position) {}
+
+void NmpcObjective::constraints(const double* U, double* result, double* grad) const {
+  expand(U, steps_);
+  integrate_positions(start_, dt_, steps_.data(), horizon(), positions_);
+  const std::size_t n = static_cast<std::size_t>(size());
+  const int m = constraint_count();
+  if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  for (int i = 0; i < m; ++i) {
+    const int k = terms_.constraint_step(i);
+    Vec2 dc_dp;
+    result[i] = terms_.constraint(i, positions_[k], grad ? &dc_dp : nullptr);
+    if (!grad) continue;
+    // p_{k+1} moves by t_s per unit of every u_0..u_k.
+    const Vec2 g = dt_ * dc_dp;
+    double* row = grad + static_cast<std::size_t>(i) * n;
+    for (int step = 0; step <= k; ++step) {
+      row[2 * block_of(step)] += g.x();
+      row[2 * block_of(step) + 1] += g.y();
     }
-    for (const Segment& w : walls_) {
-      const Vec2 off = p - closest_point(w, p);
-      const double d = off.norm();
-      const Vec2 away = d > 1e-12 ? Vec2(off / d) : Vec2(Vec2::Zero());
-      cost += penalty(pw * wall_weight_, d, wall_contact_, away, g);
-    }
+  }
+}
+
+double NmpcObjective::violation(const double* U) const {
+  if (constraint_count() == 0) return 0.0;
+  std::vector<double> c(static_cast<std::size_t>(constraint_count()));
+  constraints(U, c.data(), nullptr);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    worst = std::max(worst, terms_.weighted_violation(static_cast<int>(i), c[i]));
+  return worst;
+}
+
+double NmpcObjective::operator()(const double* U, double* grad) const {
+  expand(U, steps_);
+  integrate_positions(start_, dt_, steps_.data(), horizon(), positions_);
+  if (grad) gradients_.assign(static_cast<std::size_t>(horizon()), Vec2::Zero());
+  double cost = 0.0;
+  double discount = 1.0;  // gamma^(k-1) for p_k
+  for (int k = 0; k < horizon(); ++k) {
+    terms_.add_position_cost(k, positions_[k], discount, cost, grad ? &gradients_[k] : nullptr);
     discount *= gamma_;
   }
   if (grad) {
@@ -596,13 +716,235 @@ double NmpcObjective::operator()(const double* U, double* grad) const {
     // block's variable moves every u_i of its block: their gradients add up.
     std::fill(grad, grad + size(), 0.0);
     Vec2 suffix = Vec2::Zero();
-    for (int k = horizon_ - 1; k >= 0; --k) {
+    for (int k = horizon() - 1; k >= 0; --k) {
       suffix += gradients_[k];
-      grad[2 * block_[k]] += dt_ * suffix.x();
-      grad[2 * block_[k] + 1] += dt_ * suffix.y();
+      grad[2 * block_of(k)] += dt_ * suffix.x();
+      grad[2 * block_of(k) + 1] += dt_ * suffix.y();
     }
   }
   return cost;
+}
+
+// -------------------------------------------------------- NmpcRateObjective
+
+namespace {
+
+/// d sinc(x) / dx = (x cos x - sin x) / x^2, exact to rounding also near 0.
+double sinc_derivative(double x) {
+  if (std::abs(x) < 1e-4) return -x / 3.0;  // next term x^3 / 30 < 1e-13
+  return (x * std::cos(x) - std::sin(x)) / (x * x);
+}
+
+}  // namespace
+
+NmpcRateObjective::NmpcRateObjective(const Snapshot& s, const NmpcSettings& settings)
+    : terms_(s, settings),
+      model_(s.spec().robot_limits.model),
+      limits_(s.spec().robot_limits),
+      robot_(s.robot),
+      goal_(s.spec().goal),
+      gamma_(settings.gamma),
+      dt_(s.spec().dt) {
+  const int K = terms_.controls();
+  lower_.resize(2 * static_cast<std::size_t>(K));
+  upper_.resize(2 * static_cast<std::size_t>(K));
+  // Block 0 starts from the current rates: its window. Later blocks: the
+  // rate limits, their changes bounded by the linear constraints.
+  std::array<RateWindow, 2> first, any;
+  std::array<double, 2> change;
+  if (model_ == Kinematics::diff_drive) {
+    const WheelSpeeds now = wheel_speeds(BodyRate{robot_.speed, robot_.turn_rate}, limits_.wheel_base);
+    first = {wheel_window(now.left, limits_, dt_), wheel_window(now.right, limits_, dt_)};
+    const RateWindow wheel = rate_window(0.0, -limits_.max_wheel_speed, limits_.max_wheel_speed, kNoLimit);
+    any = {wheel, wheel};
+    change = {limits_.max_wheel_accel * dt_, limits_.max_wheel_accel * dt_};
+  } else {
+    first = {speed_window(robot_, limits_, dt_), turn_rate_window(robot_, limits_, dt_)};
+    any = {rate_window(0.0, robot_.min_speed, robot_.max_speed, kNoLimit),
+           rate_window(0.0, -robot_.max_turn_rate, robot_.max_turn_rate, kNoLimit)};
+    change = {limits_.max_accel * dt_, limits_.max_angular_accel * dt_};
+  }
+  for (int j = 0; j < K; ++j)
+    for (int c = 0; c < 2; ++c) {
+      const RateWindow& w = j == 0 ? first[c] : any[c];
+      lower_[2 * j + c] = w.lo;
+      upper_[2 * j + c] = w.hi;
+      if (j > 0 && std::isfinite(change[c]))
+        for (const double sign : {1.0, -1.0}) rate_limits_.push_back({j, c, sign, change[c]});
+    }
+}
+
+BodyRate NmpcRateObjective::rate(double a, double b) const {
+  return model_ == Kinematics::diff_drive ? body_rate(WheelSpeeds{a, b}, limits_.wheel_base)
+                                          : BodyRate{a, b};
+}
+
+std::array<double, 2> NmpcRateObjective::command(const BodyRate& r) const {
+  if (model_ == Kinematics::diff_drive) {
+    const WheelSpeeds w = wheel_speeds(r, limits_.wheel_base);
+    return {w.left, w.right};
+  }
+  return {r.v, r.omega};
+}
+
+Action NmpcRateObjective::first_action(const double* U) const {
+  return model_ == Kinematics::diff_drive ? Action::wheels(U[0], U[1]) : Action::unicycle(U[0], U[1]);
+}
+
+void NmpcRateObjective::forward(const double* U) const {
+  expand(U, steps_);
+  const int n = horizon();
+  positions_.resize(static_cast<std::size_t>(n));
+  headings_.resize(static_cast<std::size_t>(n));
+  Vec2 p = robot_.position;
+  double theta = robot_.heading;
+  for (int k = 0; k < n; ++k) {
+    headings_[k] = theta;
+    advance_on_arc(p, theta, rate(steps_[2 * k], steps_[2 * k + 1]), dt_, /*wrap=*/false);
+    positions_[k] = p;
+  }
+}
+
+const std::vector<Vec2>& NmpcRateObjective::positions(const double* U) const {
+  forward(U);
+  return positions_;
+}
+
+void NmpcRateObjective::backward(const std::vector<Vec2>& dp, int steps, double* grad) const {
+  // Step k moves p by the chord c (cos phi, sin phi), c = v t_s sinc(h),
+  // h = omega t_s / 2, phi = theta_k + h, and turns theta by omega t_s. With
+  // S the sum of dJ/dp over p_{k+1}.. and T = dJ/dtheta_{k+1} (both already
+  // holding everything downstream):
+  //   dJ/dv_k     = S . t_s sinc(h) e(phi)
+  //   dJ/domega_k = S . (v t_s sinc'(h) t_s/2 e(phi) + c t_s/2 e'(phi)) + T t_s
+  //   dJ/dtheta_k = T + S . c e'(phi),   e(phi) = (cos, sin), e' = (-sin, cos).
+  // A block's variables move every step of the block: their gradients add up;
+  // diff_drive's wheels map to (v, omega) linearly: v = (l + r)/2, omega = (r - l)/b.
+  Vec2 S = Vec2::Zero();
+  double T = 0.0;
+  for (int k = steps - 1; k >= 0; --k) {
+    S += dp[k];
+    const BodyRate r = rate(steps_[2 * k], steps_[2 * k + 1]);
+    const double h = 0.5 * r.omega * dt_;
+    const double sc = sinc(h);
+    const double chord = r.v * dt_ * sc;
+    const double phi = headings_[k] + h;
+    const Vec2 e(std::cos(phi), std::sin(phi));
+    const Vec2 e_turned(-e.y(), e.x());
+    const double d_v = S.dot(dt_ * sc * e);
+    const double d_omega =
+        S.dot(r.v * dt_ * sinc_derivative(h) * 0.5 * dt_ * e + chord * 0.5 * dt_ * e_turned) + T * dt_;
+    T += S.dot(chord * e_turned);
+    const int j = terms_.block_of(k);
+    if (model_ == Kinematics::diff_drive) {
+      grad[2 * j] += 0.5 * d_v - d_omega / limits_.wheel_base;
+      grad[2 * j + 1] += 0.5 * d_v + d_omega / limits_.wheel_base;
+    } else {
+      grad[2 * j] += d_v;
+      grad[2 * j + 1] += d_omega;
+    }
+  }
+}
+
+double NmpcRateObjective::operator()(const double* U, double* grad) const {
+  forward(U);
+  if (grad) gradients_.assign(static_cast<std::size_t>(horizon()), Vec2::Zero());
+  double cost = 0.0;
+  double discount = 1.0;
+  for (int k = 0; k < horizon(); ++k) {
+    terms_.add_position_cost(k, positions_[k], discount, cost, grad ? &gradients_[k] : nullptr);
+    discount *= gamma_;
+  }
+  if (grad) {
+    std::fill(grad, grad + size(), 0.0);
+    backward(gradients_, horizon(), grad);
+  }
+  return cost;
+}
+
+void NmpcRateObjective::constraints(const double* U, double* result, double* grad) const {
+  forward(U);
+  const std::size_t n = static_cast<std::size_t>(size());
+  const int m = constraint_count();
+  if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  std::vector<Vec2> seed;
+  for (int i = 0; i < m; ++i) {
+    const int k = terms_.constraint_step(i);
+    Vec2 dc_dp;
+    result[i] = terms_.constraint(i, positions_[k], grad ? &dc_dp : nullptr);
+    if (!grad) continue;
+    seed.assign(static_cast<std::size_t>(k + 1), Vec2::Zero());
+    seed[k] = dc_dp;
+    backward(seed, k + 1, grad + static_cast<std::size_t>(i) * n);
+  }
+}
+
+void NmpcRateObjective::rate_constraints(const double* U, double* result, double* grad) const {
+  const std::size_t n = static_cast<std::size_t>(size());
+  if (grad) std::fill(grad, grad + rate_limits_.size() * n, 0.0);
+  for (std::size_t i = 0; i < rate_limits_.size(); ++i) {
+    const RateLimit& l = rate_limits_[i];
+    const int now = 2 * l.block + l.component;
+    const int before = 2 * (l.block - 1) + l.component;
+    result[i] = l.sign * (U[now] - U[before]) - l.bound;
+    if (grad) {
+      grad[i * n + now] = l.sign;
+      grad[i * n + before] = -l.sign;
+    }
+  }
+}
+
+double NmpcRateObjective::violation(const double* U) const {
+  double worst = 0.0;
+  if (constraint_count() > 0) {
+    std::vector<double> c(static_cast<std::size_t>(constraint_count()));
+    constraints(U, c.data(), nullptr);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      worst = std::max(worst, terms_.weighted_violation(static_cast<int>(i), c[i]));
+  }
+  if (!rate_limits_.empty()) {
+    std::vector<double> c(rate_limits_.size());
+    rate_constraints(U, c.data(), nullptr);
+    for (const double v : c) worst = std::max(worst, v);
+  }
+  return worst;
+}
+
+std::vector<double> NmpcRateObjective::steer_to_goal() const {
+  std::vector<double> u;
+  RobotState r = robot_;
+  const Vec2 goal = goal_;
+  for (int k = 0; k < horizon(); ++k) {
+    const Vec2 to_goal = goal - r.position;
+    const double distance = to_goal.norm();
+    const double error = distance > 0.0 ? angle_diff(std::atan2(to_goal.y(), to_goal.x()), r.heading) : 0.0;
+    const BodyRate wanted{std::min(r.max_speed * std::max(0.0, std::cos(error)), distance / dt_),
+                          error / dt_};
+    const Action a = feasible_command(wanted, r, limits_, dt_);
+    const BodyRate done = body_rate(a, limits_);
+    const std::array<double, 2> c = command(done);
+    u.push_back(c[0]);
+    u.push_back(c[1]);
+    advance_on_arc(r.position, r.heading, done, dt_);
+    r.speed = done.v;
+    r.turn_rate = done.omega;
+  }
+  return u;
+}
+
+std::vector<double> NmpcRateObjective::braking() const {
+  std::vector<double> u;
+  RobotState r = robot_;
+  for (int k = 0; k < horizon(); ++k) {
+    const BodyRate done = body_rate(braking_primitive(r, limits_, dt_), limits_);
+    const std::array<double, 2> c = command(done);
+    u.push_back(c[0]);
+    u.push_back(c[1]);
+    advance_on_arc(r.position, r.heading, done, dt_);
+    r.speed = done.v;
+    r.turn_rate = done.omega;
+  }
+  return u;
 }
 
 // --------------------------------------------------- NmpcReferenceObjective
@@ -633,7 +975,7 @@ double NmpcReferenceObjective::operator()(const double* u) const {
   }
   for (const Vec2& p : positions_)
     for (const NmpcDisc& disc : discs_)
-      if ((p - disc.center).squaredNorm() <= disc.radius * disc.radius)
+      if (discs_touch(p, disc.center, disc.radius))
         cost += kReferenceCollisionCost;
   return cost;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/kinematics.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 
@@ -23,7 +24,7 @@ class StraightPlanner final : public Planner {
       r.action.speed = s.robot.max_speed;
       // Arriving: do not overshoot the goal when it is nearer than one full step.
       if (slow_down_) r.action.speed = std::min(r.action.speed, to_goal.norm() / s.spec().dt);
-      r.stats.scalars["heading_error"] = angle_diff(wanted, r.action.heading);
+      r.stats.scalars.set(plan_stat::heading_error, angle_diff(wanted, r.action.heading));
       return r;
     }
     // A rate model: turn towards the goal as fast as the window allows, full
@@ -33,7 +34,7 @@ class StraightPlanner final : public Planner {
     BodyRate rate{s.robot.max_speed, error / dt};
     if (slow_down_) rate.v = std::min(rate.v, to_goal.norm() / dt);
     r.action = feasible_command(rate, s.robot, s.spec().robot_limits, dt);
-    r.stats.scalars["heading_error"] = error;
+    r.stats.scalars.set(plan_stat::heading_error, error);
     return r;
   }
 

@@ -37,14 +37,7 @@ bool snapshot_is_finite(const Snapshot& s) {
 /// Drops the non-finite parts of a planner's statistics; returns their names.
 std::vector<std::string> drop_non_finite_stats(PlanStats& stats) {
   std::vector<std::string> bad;
-  for (auto it = stats.scalars.begin(); it != stats.scalars.end();) {
-    if (std::isfinite(it->second)) {
-      ++it;
-    } else {
-      bad.push_back("'" + it->first + "'");
-      it = stats.scalars.erase(it);
-    }
-  }
+  for (const std::string& name : stats.scalars.drop_non_finite()) bad.push_back("'" + name + "'");
   auto finite_intervals = [](const std::vector<AngleInterval>& v) {
     for (const AngleInterval& i : v)
       if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return false;

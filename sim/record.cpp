@@ -211,7 +211,7 @@ Action action_from(const json& j) {
 }
 
 json stats_json(const PlanStats& s) {
-  json j = {{"scalars", s.scalars}};
+  json j = {{"scalars", s.scalars.values()}};
   if (s.vo_computed) {
     j["safe_forward"] = intervals_json(s.safe_forward);
     j["safe_backward"] = intervals_json(s.safe_backward);
@@ -231,7 +231,7 @@ json stats_json(const PlanStats& s) {
 
 PlanStats stats_from(const json& j) {
   PlanStats s;
-  s.scalars = j.at("scalars").get<std::map<std::string, double>>();
+  s.scalars = StatScalars::from_values(j.at("scalars").get<StatScalars::Map>());
   if (j.contains("safe_forward")) {
     s.vo_computed = true;
     s.safe_forward = intervals_from(j.at("safe_forward"));

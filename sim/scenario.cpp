@@ -71,16 +71,16 @@ BehaviourSpec read_behaviour(const YamlReader& r, const YAML::Node& n, const std
   if (type == "intention") {
     keys({"type", "full_speed_probability", "speed_noise", "heading_noise", "remove_radius", "goal"});
     b.type = BehaviourType::intention;
-    b.full_speed_probability = r.real(m, "full_speed_probability", field, 0.5, 0.0, 1.0);
-    b.speed_noise = r.real(m, "speed_noise", field, 0.15, 0.0, 100.0);
-    b.heading_noise = r.real(m, "heading_noise", field, 1.25, 0.0, kPi);
-    b.remove_radius = r.real(m, "remove_radius", field, 1.0, 0.0, 1e6);
+    b.full_speed_probability = r.real(m, "full_speed_probability", field, b.full_speed_probability, 0.0, 1.0);
+    b.speed_noise = r.real(m, "speed_noise", field, b.speed_noise, 0.0, 100.0);
+    b.heading_noise = r.real(m, "heading_noise", field, b.heading_noise, 0.0, kPi);
+    b.remove_radius = r.real(m, "remove_radius", field, b.remove_radius, 0.0, 1e6);
     goal();
   } else if (type == "intention_text") {
     keys({"type", "heading_noise", "remove_radius", "goal"});
     b.type = BehaviourType::intention_text;
-    b.heading_noise = r.real(m, "heading_noise", field, 0.05, 0.0, kPi);
-    b.remove_radius = r.real(m, "remove_radius", field, 1.0, 0.0, 1e6);
+    b.heading_noise = r.real(m, "heading_noise", field, kIntentionTextHeadingNoise, 0.0, kPi);
+    b.remove_radius = r.real(m, "remove_radius", field, b.remove_radius, 0.0, 1e6);
     goal();
   } else if (type == "static") {
     keys({"type"});
@@ -92,11 +92,11 @@ BehaviourSpec read_behaviour(const YamlReader& r, const YAML::Node& n, const std
   } else if (type == "trefoil") {
     keys({"type", "direction", "phase", "scale"});
     b.type = BehaviourType::trefoil;
-    b.direction = r.real(m, "direction", field, 1.0, -1.0, 1.0);
+    b.direction = r.real(m, "direction", field, b.direction, -1.0, 1.0);
     if (b.direction != 1.0 && b.direction != -1.0)
       r.fail(m["direction"], field + ".direction", "must be 1 or -1");
-    b.phase = r.real(m, "phase", field, 0.0, -1e6, 1e6);
-    b.scale = r.real(m, "scale", field, 1.0, 0.0, 100.0);
+    b.phase = r.real(m, "phase", field, b.phase, -1e6, 1e6);
+    b.scale = r.real(m, "scale", field, b.scale, 0.0, 100.0);
   } else if (type == "waypoints") {
     keys({"type", "points", "speed"});
     b.type = BehaviourType::waypoints;
@@ -108,7 +108,7 @@ BehaviourSpec read_behaviour(const YamlReader& r, const YAML::Node& n, const std
       b.waypoints.push_back(r.vec2(pts[i], f));
       if (!map.contains(b.waypoints.back())) r.fail(pts[i], f, "outside the map");
     }
-    b.speed = r.real(m, "speed", field, 0.2, 0.0, 100.0);
+    b.speed = r.real(m, "speed", field, b.speed, 0.0, 100.0);
   } else if (is_crowd_behaviour(type)) {
     b = read_crowd_behaviour(r, node, field, type, map);
   } else {
@@ -174,7 +174,7 @@ SpeedDeclaration read_speed_declaration(const YamlReader& r, const YAML::Node& e
   SpeedDeclaration d;
   const YAML::Node n = e["max_speed"];
   d.from_data = n.IsDefined() && n.IsScalar() && n.Scalar() == "from_data";
-  if (!d.from_data) d.value = r.real(e, "max_speed", field, 0.2, 0.0, 100.0);
+  if (!d.from_data) d.value = r.real(e, "max_speed", field, ObstacleSpec{}.max_speed, 0.0, 100.0);
   d.warn_only = r.choice(e, "speed_check", field, "error", {"error", "warn"}) == "warn";
   return d;
 }
@@ -247,7 +247,7 @@ void read_obstacles(const YamlReader& r, const YAML::Node& list, Scenario& s, co
                       static_cast<long>(s.recorded.back().tracks->size()));
       continue;
     }
-    const double radius = r.real(e, "radius", field, 0.2, 1e-3, 100.0);
+    const double radius = r.real(e, "radius", field, ObstacleSpec{}.radius, 1e-3, 100.0);
     const SpeedDeclaration speed = read_speed_declaration(r, e, field);
     const double dt = s.episode.dt;
     if (e["playback"].IsDefined()) {

@@ -52,6 +52,10 @@ struct PlaybackData {
   int steps = 0;  ///< number of steps in the file
 };
 
+/// rad; intention_text's heading noise (the paper's text, §3) when the
+/// scenario gives none; intention's (the code's) is BehaviourSpec's.
+inline constexpr double kIntentionTextHeadingNoise = 0.05;
+
 /// Parameters of a behaviour; fields not used by its type are ignored.
 struct BehaviourSpec {
   BehaviourType type = BehaviourType::static_;

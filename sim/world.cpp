@@ -202,7 +202,7 @@ struct World::Impl {
   bool step_end_overlap(std::uintptr_t tag, const Vec2& p) const {
     if (tag % 2 == 0) {
       const ObstacleSlot& o = obstacles[(tag - 2) / 2];
-      return o.present && !o.leaving && (o.target - p).norm() <= robot.radius + o.spec.radius;
+      return o.present && !o.leaving && discs_touch(o.target, p, robot.radius + o.spec.radius);
     }
     const std::size_t wall = (tag - 3) / 2;
     if (wall < 4) return !problem.map.contains_disc(p, robot.radius) &&

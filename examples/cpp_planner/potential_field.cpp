@@ -11,6 +11,10 @@ namespace example {
 
 using vomcts::Vec2;
 
+/// This planner's per-step statistics, declared once (the record's "scalars").
+constexpr vomcts::StatKey kForceNorm{"force_norm"};
+constexpr vomcts::StatKey kNearestClearance{"nearest_clearance"};
+
 PotentialField::PotentialField(const vomcts::Params& p)
     : influence_(p.real("influence")), repulsion_(p.real("repulsion")), caution_(p.real("caution")) {}
 
@@ -49,8 +53,8 @@ vomcts::PlanResult PotentialField::plan(const vomcts::Snapshot& s, vomcts::Rng&)
   r.action.speed = robot.max_speed * alignment * proximity;
   // Do not overshoot the goal on the last step.
   r.action.speed = std::min(r.action.speed, goal_distance / s.spec().dt);
-  r.stats.scalars["force_norm"] = force.norm();
-  r.stats.scalars["nearest_clearance"] = nearest;
+  r.stats.scalars.set(kForceNorm, force.norm());
+  r.stats.scalars.set(kNearestClearance, nearest);
   return r;
 }
 

@@ -7,6 +7,7 @@
 
 #include "planners/vo/escape.hpp"
 #include "planners/vo/primitive_vo.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 
@@ -329,13 +330,13 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
   }
   result.action = best ? best->action : t.edges[root.first_edge].action;
   auto& sc = result.stats.scalars;
-  sc["simulations"] = static_cast<double>(simulations);
-  sc["tree_size"] = static_cast<double>(t.nodes.size());
-  sc["tree_depth"] = t.deepest;
-  sc["root_actions"] = root.edge_count;
-  sc["safe_actions"] = safe;
-  sc["best_q"] = best ? best->q : 0.0;
-  sc["obstacles_modelled"] = static_cast<double>(t.model.obstacle_count());
+  sc.set(plan_stat::simulations, static_cast<double>(simulations));
+  sc.set(plan_stat::tree_size, static_cast<double>(t.nodes.size()));
+  sc.set(plan_stat::tree_depth, t.deepest);
+  sc.set(plan_stat::root_actions, root.edge_count);
+  sc.set(plan_stat::safe_actions, safe);
+  sc.set(plan_stat::best_q, best ? best->q : 0.0);
+  sc.set(plan_stat::obstacles_modelled, static_cast<double>(t.model.obstacle_count()));
   if (t.rates) return result;  // the heading intervals below are heading_jump's picture
   add_fallback_stats(t.root_vo, result.stats);
   result.stats.safe_forward = t.root_vo.forward;
@@ -345,19 +346,20 @@ PlanResult MctsPlanner::plan(const Snapshot& snapshot, Rng& rng) {
 }
 
 std::vector<ParamSpec> mcts_param_specs() {
+  const MctsSettings d;  // the defaults, stated once in mcts.hpp
   std::vector<ParamSpec> specs = {
-      ParamSpec::integer("simulations", 100, 1, 10000000, "m: simulations per step"),
-      ParamSpec::real("c", 10.0, 0.0, 1e9, "UCB1 exploration constant"),
-      ParamSpec::real("gamma", 0.7, 0.0, 1.0, "discount of simulated returns"),
-      ParamSpec::integer("depth", 100, 1, 100000, "steps per simulation: tree depth + rollout"),
-      ParamSpec::real("epsilon", 0.2, 0.0, 1.0,
+      ParamSpec::integer("simulations", d.simulations, 1, 10000000, "m: simulations per step"),
+      ParamSpec::real("c", d.c, 0.0, 1e9, "UCB1 exploration constant"),
+      ParamSpec::real("gamma", d.gamma, 0.0, 1.0, "discount of simulated returns"),
+      ParamSpec::integer("depth", d.depth, 1, 100000, "steps per simulation: tree depth + rollout"),
+      ParamSpec::real("epsilon", d.rollout.epsilon, 0.0, 1.0,
                       "rollout: probability of a uniform instead of a goal-directed action"),
-      ParamSpec::real("rollout_half_width", 1.0, 0.0, kPi,
+      ParamSpec::real("rollout_half_width", d.rollout.half_width, 0.0, kPi,
                       "rollout: rad, goal-directed headings lie within goal direction +- this"),
-      ParamSpec::real("model_growth", 0.0, 0.0, 3600.0,
+      ParamSpec::real("model_growth", d.model_growth, 0.0, 3600.0,
                       "s: cap on the time for which a modelled obstacle's disc grows by v_max per "
                       "simulated second (0: static, the paper's model; beyond the paper)"),
-      ParamSpec::real("time_budget", 0.0, 0.0, 3600.0,
+      ParamSpec::real("time_budget", d.time_budget, 0.0, 3600.0,
                       "s per step; > 0 runs simulations until spent (anytime; not reproducible)"),
   };
   for (ParamSpec& p : vo_param_specs()) specs.push_back(std::move(p));

@@ -18,11 +18,10 @@ void PlanningModel::build(const Snapshot& snapshot, double obstacle_range, doubl
   x_.clear();
   y_.clear();
   hit2_.clear();
-  const double range2 = obstacle_range * obstacle_range;
   std::vector<const ObstacleView*>& kept = kept_scratch_;
   kept.clear();
   for (const ObstacleView& o : snapshot.obstacles) {
-    if ((o.position - robot.position).squaredNorm() > range2) continue;
+    if (!within_obstacle_range(robot.position, o.position, obstacle_range)) continue;
     x_.push_back(o.position.x());
     y_.push_back(o.position.y());
     kept.push_back(&o);

@@ -75,7 +75,7 @@ class PlanningModel {
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x_[i] - px;
       const double dy = y_[i] - py;
-      hit |= dx * dx + dy * dy <= hit2[i];
+      hit |= dx * dx + dy * dy <= hit2[i];  // discs_touch_squared, hit2 holding contact^2
     }
     if (hit) return true;
     for (const Segment& w : interior_walls_)

@@ -1,4 +1,5 @@
 #include "planners/vo/escape.hpp"
+#include "planners/stat_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -93,9 +94,9 @@ double least_unsafe_actions(const VoWorld& world, const Vec2& position, double h
 
 void add_fallback_stats(const VoHeadings& vo, PlanStats& stats) {
   const bool nothing_safe = !vo.any_safe();
-  stats.scalars["nothing_safe"] = nothing_safe ? 1.0 : 0.0;
-  stats.scalars["escape_actions"] = static_cast<double>(vo.escape.size());
-  if (nothing_safe && !vo.escape.empty()) stats.scalars["escape_margin"] = vo.escape_margin;
+  stats.scalars.set(plan_stat::nothing_safe, nothing_safe ? 1.0 : 0.0);
+  stats.scalars.set(plan_stat::escape_actions, static_cast<double>(vo.escape.size()));
+  if (nothing_safe && !vo.escape.empty()) stats.scalars.set(plan_stat::escape_margin, vo.escape_margin);
 }
 
 }  // namespace vomcts

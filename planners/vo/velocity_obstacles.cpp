@@ -14,6 +14,14 @@ VoGeometry vo_geometry_from_string(const std::string& name) {
   throw Error(detail::concat("vo_geometry: '", name, "' is not one of endpoint | cone"));
 }
 
+std::string to_string(VoGeometry geometry) {
+  return geometry == VoGeometry::cone ? "cone" : "endpoint";
+}
+
+std::string to_string(VoFallback fallback) {
+  return fallback == VoFallback::escape ? "escape" : "stop";
+}
+
 VoFallback vo_fallback_from_string(const std::string& name) {
   if (name == "stop") return VoFallback::stop;
   if (name == "escape") return VoFallback::escape;
@@ -21,17 +29,18 @@ VoFallback vo_fallback_from_string(const std::string& name) {
 }
 
 std::vector<ParamSpec> vo_param_specs() {
+  const VoSettings d;  // the defaults, stated once in velocity_obstacles.hpp
   return {
-      ParamSpec::choice("vo_geometry", "endpoint", {"endpoint", "cone"},
+      ParamSpec::choice("vo_geometry", to_string(d.geometry), {"endpoint", "cone"},
                         "VO: endpoint (the authors' code) or cone (the paper's text)"),
-      ParamSpec::real("safety_margin", 0.0, 0.0, 10.0,
+      ParamSpec::real("safety_margin", d.safety_margin, 0.0, 10.0,
                       "VO: m added to every inflated radius and to the wall clearance"),
-      ParamSpec::real("obstacle_range", 5.0, 0.0, 1e6,
-                      "m: obstacles farther from the robot are left out of the model and VO"),
-      ParamSpec::boolean("vo_inside_stops", false,
+      ParamSpec::real("obstacle_range", d.obstacle_range, 0.0, 1e6,
+                      "m: obstacles farther from the robot are left out of the model and VO (0: none left out)"),
+      ParamSpec::boolean("vo_inside_stops", d.inside_stops,
                          "VO endpoint: robot inside an inflated disc -> nothing safe "
                          "(Algorithm 1) instead of the code's end-point test"),
-      ParamSpec::choice("vo_fallback", "stop", {"stop", "escape"},
+      ParamSpec::choice("vo_fallback", to_string(d.fallback), {"stop", "escape"},
                         "VO, nothing safe: stop (Algorithm 1, the paper) or escape (the "
                         "least-unsafe actions: largest one-step margin)"),
   };
@@ -74,9 +83,8 @@ void VoWorld::build(const Snapshot& snapshot, const VoSettings& settings) {
   clear();
   const RobotState& robot = snapshot.robot;
   const double dt = snapshot.spec().dt;
-  const double range2 = settings.obstacle_range * settings.obstacle_range;
   for (const ObstacleView& o : snapshot.obstacles) {
-    if ((o.position - robot.position).squaredNorm() > range2) continue;
+    if (!within_obstacle_range(robot.position, o.position, settings.obstacle_range)) continue;
     const double body_radius = o.radius + robot.radius + settings.safety_margin + kVoSlack;
     add_obstacle(o.position, body_radius + o.max_speed * dt, body_radius);
   }
@@ -99,7 +107,7 @@ void forbid_capped_disc(const Vec2& p, const Vec2& c, double radius, double reac
   const Vec2 d = c - p;
   const double d2 = d.squaredNorm();
   const double reach_plus = reach + radius;
-  if (d2 >= reach_plus * reach_plus || d2 < radius * radius || d2 <= 0.0) return;
+  if (d2 >= reach_plus * reach_plus || discs_touch_squared(d2, radius) || d2 <= 0.0) return;
   const double dist = std::sqrt(d2);
   const double tangent2 = d2 - radius * radius;
   const double half = tangent2 <= reach * reach
@@ -170,7 +178,7 @@ bool safe_headings(const VoWorld& world, const Vec2& position, const HeadingWind
     const double dy = world.y[i] - py;
     const double d2 = dx * dx + dy * dy;
     const double r2 = world.radius[i];
-    if (d2 < r2 * r2 && (inside_stops || !(reach > 0.0))) {
+    if (discs_touch_squared(d2, r2) && (inside_stops || !(reach > 0.0))) {
       builder.forbid_all();  // inside an inflated disc: Algorithm 1, line 11
       break;
     }

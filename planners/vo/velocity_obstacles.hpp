@@ -50,6 +50,7 @@ enum class VoGeometry {
 
 /// "endpoint" / "cone"; throws vomcts::Error for anything else.
 VoGeometry vo_geometry_from_string(const std::string& name);
+std::string to_string(VoGeometry geometry);
 
 /// What a VO planner does when no heading is safe at v_max nor at the
 /// backward speed (docs/planners.md, "When nothing is safe").
@@ -60,6 +61,7 @@ enum class VoFallback {
 
 /// "stop" / "escape"; throws vomcts::Error for anything else.
 VoFallback vo_fallback_from_string(const std::string& name);
+std::string to_string(VoFallback fallback);
 
 struct VoSettings {
   VoGeometry geometry = VoGeometry::endpoint;

@@ -5,6 +5,7 @@
 #include "planners/vo/escape.hpp"
 #include "planners/vo/primitive_vo.hpp"
 #include "planners/vo/vo_sampler.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 
@@ -34,8 +35,8 @@ class VoPlanner final : public Planner {
     r.stats.safe_forward = headings_.forward;
     r.stats.safe_backward = headings_.backward;
     r.stats.vo_computed = true;
-    r.stats.scalars["safe_forward_length"] = set_length(headings_.forward);
-    r.stats.scalars["safe_backward_length"] = set_length(headings_.backward);
+    r.stats.scalars.set(plan_stat::safe_forward_length, set_length(headings_.forward));
+    r.stats.scalars.set(plan_stat::safe_backward_length, set_length(headings_.backward));
     add_fallback_stats(headings_, r.stats);
     return r;
   }
@@ -53,7 +54,7 @@ class VoPlanner final : public Planner {
     primitive_vo_.filter(vo_.world(), robot.position, robot.heading, spec.robot_limits, spec.dt,
                          primitives_, safe_);
     PlanResult r;
-    r.stats.scalars["safe_primitives"] = static_cast<double>(safe_.size());
+    r.stats.scalars.set(plan_stat::safe_primitives, static_cast<double>(safe_.size()));
     if (safe_.empty()) {
       r.action = braking_primitive(robot, spec.robot_limits, spec.dt);
       return r;
@@ -76,10 +77,11 @@ class VoPlanner final : public Planner {
 }  // namespace
 
 void append_vo_planners(std::vector<PlannerInfo>& out) {
+  const SamplerSettings d;  // the defaults, stated once in vo_sampler.hpp
   std::vector<ParamSpec> specs = vo_param_specs();
-  specs.push_back(ParamSpec::real("half_width", 1.0, 0.0, kPi,
+  specs.push_back(ParamSpec::real("half_width", d.half_width, 0.0, kPi,
                                   "rad: headings are drawn within goal direction +- this"));
-  specs.push_back(ParamSpec::integer("attempts", 20, 1, 100000,
+  specs.push_back(ParamSpec::integer("attempts", d.attempts, 1, 100000,
                                      "goal-directed draws before falling back to any safe interval"));
   out.push_back({"vo_planner", "reactive VO: a safe heading towards the goal each step (no search)",
                  std::move(specs), [](const Params& p) { return std::make_unique<VoPlanner>(p); }});

@@ -25,6 +25,7 @@ TEST(PluginAbi, EveryLayoutChangeBumpsTheVersion) {
   constexpr std::pair<std::uint32_t, std::uint64_t> kRecorded[] = {
       {1, 0x36f8739ddbdaf7f4ULL},
       {2, 0x24443c648a028ec3ULL},  // issue 13: Action carries the kinematic model, ProblemSpec its limits
+      {3, 0x8ff63345b094a2e2ULL},  // PlanStats::scalars became StatScalars (typed keys, no silent reads)
   };
   const std::uint64_t now = plugin_abi_fingerprint();
   bool listed = false;

@@ -16,6 +16,7 @@
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "tests/sim/paper_files.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 namespace {
@@ -44,8 +45,8 @@ class Watched final : public Planner {
   }
   PlanResult plan(const Snapshot& snapshot, Rng& rng) override {
     PlanResult r = inner_->plan(snapshot, rng);
-    const auto it = r.stats.scalars.find("escape_actions");
-    escaped_ = it != r.stats.scalars.end() && it->second > 0.0 && r.action.speed != 0.0;
+    const double* escape = r.stats.scalars.find(plan_stat::escape_actions);
+    escaped_ = escape && *escape > 0.0 && r.action.speed != 0.0;
     return r;
   }
   bool escaped() const { return escaped_; }

@@ -7,6 +7,7 @@
 #include "planners/dwa.hpp"
 #include "episode_util.hpp"
 #include "snapshot_util.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 namespace {
@@ -70,7 +71,7 @@ TEST(Dwa, ClassicNeverChoosesACollidingStep) {
       const PlanResult r = dwa->plan(s, plan_rng);
       ++checked;
       EXPECT_GT(clearance_at(s, next_position(s, r.action)), 0.0) << inflation << " snapshot " << i;
-      boxed_in += r.stats.scalars.at("boxed_in") != 0.0;
+      boxed_in += r.stats.scalars.at(plan_stat::boxed_in) != 0.0;
     }
     EXPECT_GT(checked, 100);
     // Held as seen, standing still is a feasible rollout: never boxed in.
@@ -98,7 +99,7 @@ TEST(Dwa, ClassicWindowFollowsTheAccelerationLimits) {
   auto dwa = make("dwa", {"max_accel=0.05", "max_yaw_accel=0.2"});
   Rng rng(1);
   const PlanResult r = dwa->plan(s, rng);
-  EXPECT_EQ(r.stats.scalars.at("candidates"), 15.0);
+  EXPECT_EQ(r.stats.scalars.at(plan_stat::candidates), 15.0);
   EXPECT_GE(r.action.speed, 0.05 - 1e-12);
   EXPECT_LE(r.action.speed, 0.15 + 1e-12);
   EXPECT_LE(std::abs(angle_diff(r.action.heading, s.robot.heading)), 0.2 + 1e-9);
@@ -111,7 +112,7 @@ TEST(Dwa, ClassicStuckRuleTurnsInPlace) {
   Rng rng(1);
   const PlanResult r = make("dwa")->plan(s, rng);
   EXPECT_EQ(r.action.speed, 0.0);
-  EXPECT_EQ(r.stats.scalars.at("stuck"), 1.0);
+  EXPECT_EQ(r.stats.scalars.at(plan_stat::stuck), 1.0);
   EXPECT_NEAR(angle_diff(r.action.heading, s.robot.heading), -s.max_turn(), 1e-9);
 }
 
@@ -126,7 +127,7 @@ TEST(Dwa, ReferenceSamplesTheAuthorsWindow) {
     Rng plan_rng(i);
     const PlanResult r = dwa->plan(s, plan_rng);
     // v from arange(-0.1, 0.3, 0.1) (4 values, 0.3 lost) x 9 yaw rates.
-    EXPECT_EQ(r.stats.scalars.at("candidates"), 36.0);
+    EXPECT_EQ(r.stats.scalars.at(plan_stat::candidates), 36.0);
     speeds.insert(std::round(r.action.speed * 10) / 10);
     EXPECT_LE(std::abs(angle_diff(r.action.heading, s.robot.heading)), 0.698 + 1e-3);
   }
@@ -143,7 +144,7 @@ TEST(Dwa, ReferenceAvoidsAPredictedCollisionWhenItCan) {
   test::add_obstacle(s, Vec2(2, 2));
   Rng rng(1);
   const PlanResult r = make("dwa", {"cost=reference"})->plan(s, rng);
-  EXPECT_LT(r.stats.scalars.at("cost"), 100.0);
+  EXPECT_LT(r.stats.scalars.at(plan_stat::cost), 100.0);
 }
 
 TEST(Dwa, ParametersAreChecked) {

@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "planners/registry.hpp"
 #include "tests/planners/snapshot_util.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 namespace {
@@ -334,18 +335,18 @@ TEST(Escape, PlannersStopOrEscapeAsTold) {
     Rng r1(5), r2(5);
     const PlanResult stop = make_planner(name, planner_params(name, "stop"))->plan(s, r1);
     EXPECT_EQ(stop.action.speed, 0.0);
-    EXPECT_EQ(stop.stats.scalars.at("nothing_safe"), 1.0);
-    EXPECT_EQ(stop.stats.scalars.at("escape_actions"), 0.0);
+    EXPECT_EQ(stop.stats.scalars.at(plan_stat::nothing_safe), 1.0);
+    EXPECT_EQ(stop.stats.scalars.at(plan_stat::escape_actions), 0.0);
     const PlanResult escape = make_planner(name, planner_params(name, "escape"))->plan(s, r2);
     EXPECT_TRUE(same(escape.action, best.action))
         << "(" << escape.action.speed << ", " << escape.action.heading << ")";
-    EXPECT_EQ(escape.stats.scalars.at("nothing_safe"), 1.0);
-    EXPECT_EQ(escape.stats.scalars.at("escape_actions"), 1.0);
-    EXPECT_NEAR(escape.stats.scalars.at("escape_margin"), best.margin, 1e-9);
+    EXPECT_EQ(escape.stats.scalars.at(plan_stat::nothing_safe), 1.0);
+    EXPECT_EQ(escape.stats.scalars.at(plan_stat::escape_actions), 1.0);
+    EXPECT_NEAR(escape.stats.scalars.at(plan_stat::escape_margin), best.margin, 1e-9);
     if (std::string(name) != "vo_planner") {
       // What the tree sees at the root: the least-unsafe action alone.
       ASSERT_EQ(escape.stats.root_actions.size(), 1u);
-      EXPECT_EQ(escape.stats.scalars.at("safe_actions"), 0.0);  // it is not VO-safe
+      EXPECT_EQ(escape.stats.scalars.at(plan_stat::safe_actions), 0.0);  // it is not VO-safe
       ASSERT_EQ(stop.stats.root_actions.size(), 11u);
     }
   }

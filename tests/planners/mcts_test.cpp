@@ -13,6 +13,7 @@
 #include "planners/registry.hpp"
 #include "planners/vo/velocity_obstacles.hpp"
 #include "tests/planners/snapshot_util.hpp"
+#include "planners/stat_keys.hpp"
 
 // Counts heap allocations while `g_counting` is set (this test binary only).
 namespace {
@@ -238,13 +239,13 @@ TEST(Mcts, StatisticsDescribeTheTree) {
       Rng rng(static_cast<std::uint64_t>(n));
       const PlanResult r = planner->plan(s, rng);
       const auto& sc = r.stats.scalars;
-      EXPECT_EQ(sc.at("simulations"), 150.0);
-      EXPECT_GE(sc.at("tree_size"), 1.0);
-      EXPECT_LE(sc.at("tree_size"), 151.0);  // one node per simulation at most
-      EXPECT_EQ(sc.at("root_actions"), static_cast<double>(r.stats.root_actions.size()));
-      EXPECT_LE(sc.at("safe_actions"), sc.at("root_actions"));
+      EXPECT_EQ(sc.at(plan_stat::simulations), 150.0);
+      EXPECT_GE(sc.at(plan_stat::tree_size), 1.0);
+      EXPECT_LE(sc.at(plan_stat::tree_size), 151.0);  // one node per simulation at most
+      EXPECT_EQ(sc.at(plan_stat::root_actions), static_cast<double>(r.stats.root_actions.size()));
+      EXPECT_LE(sc.at(plan_stat::safe_actions), sc.at(plan_stat::root_actions));
       if (vo_in_tree(name)) {
-        EXPECT_EQ(sc.at("safe_actions"), sc.at("root_actions")) << name;
+        EXPECT_EQ(sc.at(plan_stat::safe_actions), sc.at(plan_stat::root_actions)) << name;
       }
       int visits = 0;
       double best = -1e300;
@@ -253,8 +254,8 @@ TEST(Mcts, StatisticsDescribeTheTree) {
         if (a.visits > 0) best = std::max(best, a.q);
       }
       EXPECT_EQ(visits, 150) << name;  // every simulation passes through the root
-      EXPECT_EQ(sc.at("best_q"), best);
-      EXPECT_GE(sc.at("tree_depth"), sc.at("tree_size") > 1 ? 1.0 : 0.0);
+      EXPECT_EQ(sc.at(plan_stat::best_q), best);
+      EXPECT_GE(sc.at(plan_stat::tree_depth), sc.at(plan_stat::tree_size) > 1 ? 1.0 : 0.0);
     }
   }
 }
@@ -294,10 +295,10 @@ TEST(Mcts, AnytimeModeReportsTheSimulationsRun) {
   const auto planner = make_planner("mcts_vo_tree", p);
   Rng rng(1);
   const PlanResult r = planner->plan(s, rng);
-  EXPECT_GE(r.stats.scalars.at("simulations"), 1.0);
+  EXPECT_GE(r.stats.scalars.at(plan_stat::simulations), 1.0);
   int visits = 0;
   for (const RootActionStat& a : r.stats.root_actions) visits += a.visits;
-  EXPECT_EQ(visits, r.stats.scalars.at("simulations"));
+  EXPECT_EQ(visits, r.stats.scalars.at(plan_stat::simulations));
   expect_valid("mcts_vo_tree", s, r.action);
 }
 

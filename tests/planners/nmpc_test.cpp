@@ -6,6 +6,7 @@
 #include "planners/nmpc.hpp"
 #include "episode_util.hpp"
 #include "snapshot_util.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 namespace {
@@ -112,6 +113,144 @@ TEST(NmpcObjective, AnalyticGradientMatchesFiniteDifferences) {
     EXPECT_LT(NmpcObjective(s, free)(u.data(), nullptr), f) << "trial " << trial;
   }
 }
+
+/// A rate model's problem whose acceleration limits bind between blocks
+/// (0.5 m/s^2, 0.8 rad/s^2, 0.8 m/s^2 per wheel at t_s 1 s).
+std::unique_ptr<ProblemSpec> rate_problem(Kinematics model) {
+  auto problem = test::rate_model_problem(model);
+  problem->robot_limits.max_accel = 0.5;
+  problem->robot_limits.max_angular_accel = 0.8;
+  problem->robot_limits.max_wheel_accel = 0.8;
+  return problem;
+}
+
+/// Central differences of f (a vector of m values of x) against the analytic
+/// Jacobian `jac` (row-major m x n): relative RMS error.
+template <typename F>
+double jacobian_error(const F& f, std::vector<double> x, const std::vector<double>& jac, int m) {
+  const std::size_t n = x.size();
+  std::vector<double> fp(m), fm(m);
+  double err = 0.0, scale = 0.0;
+  const double h = 1e-6;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i];
+    x[i] = xi + h;
+    f(x.data(), fp.data());
+    x[i] = xi - h;
+    f(x.data(), fm.data());
+    x[i] = xi;
+    for (int r = 0; r < m; ++r) {
+      const double fd = (fp[r] - fm[r]) / (2 * h);
+      err += std::pow(jac[r * n + i] - fd, 2);
+      scale += fd * fd;
+    }
+  }
+  EXPECT_GT(scale, 0.0) << "a flat function tests nothing";
+  return std::sqrt(err / scale);
+}
+
+class NmpcRateModels : public ::testing::TestWithParam<Kinematics> {};
+
+TEST_P(NmpcRateModels, AnalyticGradientsThroughTheArcsMatchFiniteDifferences) {
+  const Kinematics model = GetParam();
+  const auto problem = rate_problem(model);
+  for (int trial = 0; trial < 30; ++trial) {
+    Rng rng(derive_seed(78, to_string(model), trial));
+    Snapshot s = test::random_snapshot(*problem, rng, 0);
+    test::set_rate_model_robot(s, model);
+    s.robot.max_speed = 0.3;
+    s.robot.speed = rng.uniform(0.0, 0.25);
+    s.robot.turn_rate = rng.uniform(-1.0, 1.0);
+    NmpcSettings settings;
+    settings.horizon = 2 + static_cast<int>(rng.below(30));
+    settings.controls = static_cast<int>(rng.below(settings.horizon + 1));
+    settings.gamma = rng.uniform(0.5, 1.0);
+    settings.discount_penalties = trial % 2 == 0;
+    settings.constraint_steps = 1 + static_cast<int>(rng.below(6));
+    const NmpcRateObjective plain(s, settings);
+    std::vector<double> u(static_cast<std::size_t>(plain.size()));
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = rng.uniform(plain.lower()[i], plain.upper()[i]);
+    // Obstacles next to the predicted arcs, so every penalty has a slope.
+    const std::vector<Vec2> path = plain.positions(u.data());
+    for (int j = 0; j < 8; ++j) {
+      const Vec2& p = path[rng.below(path.size())];
+      test::add_obstacle(s, p + rng.uniform(0.1, 0.9) * unit(rng.uniform(-kPi, kPi)),
+                         rng.uniform(0.1, 0.4));
+    }
+    const NmpcRateObjective objective(s, settings);
+    ASSERT_EQ(objective.size(), static_cast<int>(u.size()));
+
+    std::vector<double> grad(u.size());
+    const double f = objective(u.data(), grad.data());
+    EXPECT_EQ(f, objective(u.data(), nullptr));
+    const auto cost = [&](const double* x, double* out) { out[0] = objective(x, nullptr); };
+    EXPECT_LT(jacobian_error(cost, u, grad, 1), 1e-5) << to_string(model) << " trial " << trial;
+
+    const int m = objective.constraint_count();
+    ASSERT_GT(m, 0) << "trial " << trial << ": obstacles sit next to the path";
+    std::vector<double> c(m), jac(static_cast<std::size_t>(m) * u.size());
+    objective.constraints(u.data(), c.data(), jac.data());
+    const auto clearances = [&](const double* x, double* out) { objective.constraints(x, out, nullptr); };
+    EXPECT_LT(jacobian_error(clearances, u, jac, m), 1e-5) << to_string(model) << " trial " << trial;
+
+    const int a = objective.rate_constraint_count();
+    if (a > 0) {
+      std::vector<double> r(a), rjac(static_cast<std::size_t>(a) * u.size());
+      objective.rate_constraints(u.data(), r.data(), rjac.data());
+      const auto rates = [&](const double* x, double* out) { objective.rate_constraints(x, out, nullptr); };
+      EXPECT_LT(jacobian_error(rates, u, rjac, a), 1e-7) << to_string(model) << " trial " << trial;
+    }
+  }
+}
+
+TEST_P(NmpcRateModels, PredictedArcsAreTheWorldsArcs) {
+  // The prediction model moves the robot as the world does (advance_on_arc):
+  // p_k after k commands held one step each.
+  const Kinematics model = GetParam();
+  const auto problem = rate_problem(model);
+  Rng rng(derive_seed(79, to_string(model)));
+  Snapshot s = test::random_snapshot(*problem, rng, 0);
+  NmpcSettings settings;
+  settings.horizon = 12;
+  settings.controls = 0;
+  const NmpcRateObjective objective(s, settings);
+  std::vector<double> u(static_cast<std::size_t>(objective.size()));
+  for (std::size_t i = 0; i < u.size(); ++i) u[i] = rng.uniform(objective.lower()[i], objective.upper()[i]);
+  const std::vector<Vec2> path = objective.positions(u.data());
+  Vec2 p = s.robot.position;
+  double heading = s.robot.heading;
+  for (int k = 0; k < settings.horizon; ++k) {
+    const Action a = model == Kinematics::diff_drive ? Action::wheels(u[2 * k], u[2 * k + 1])
+                                                     : Action::unicycle(u[2 * k], u[2 * k + 1]);
+    advance_on_arc(p, heading, body_rate(a, problem->robot_limits), problem->dt);
+    EXPECT_NEAR((path[k] - p).norm(), 0.0, 1e-12) << k;
+  }
+}
+
+TEST_P(NmpcRateModels, PlansTheModelsCommandWithinItsWindow) {
+  const Kinematics model = GetParam();
+  const auto problem = rate_problem(model);
+  auto nmpc = make("nmpc", {"horizon=30", "controls=10"});
+  for (int i = 0; i < 10; ++i) {
+    Rng rng(derive_seed(80, to_string(model), i));
+    Snapshot s = test::random_snapshot(*problem, rng, 12);
+    test::set_rate_model_robot(s, model);
+    s.robot.speed = rng.uniform(0.0, 0.25);
+    s.robot.turn_rate = rng.uniform(-1.0, 1.0);
+    nmpc->reset();
+    Rng plan_rng(derive_seed(80, "planner", i));
+    const PlanResult r = nmpc->plan(s, plan_rng);
+    EXPECT_EQ(r.action.model, model);
+    const LimitCheck check = enforce_limits(r.action, s.robot, problem->robot_limits, problem->dt);
+    EXPECT_FALSE(check.invalid) << check.reason;
+    EXPECT_FALSE(check.clamped) << check.reason;
+    EXPECT_GT(r.stats.scalars.at(plan_stat::iterations), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, NmpcRateModels,
+                         ::testing::Values(Kinematics::unicycle, Kinematics::diff_drive),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(NmpcObjective, PenaltyIsHalfTheWeightAtContact) {
   const auto problem = test::paper_problem();
@@ -237,10 +376,11 @@ TEST_P(NmpcBothFormulations, ValidActionOnRandomSnapshots) {
     const PlanResult r = nmpc->plan(s, plan_rng);
     test::expect_valid_action(s, r.action);
     EXPECT_GE(r.action.speed, 0.0);
-    for (const char* key : {"iterations", "final_cost", "converged", "solve_time"})
-      ASSERT_TRUE(r.stats.scalars.count(key)) << key;
-    EXPECT_GT(r.stats.scalars.at("iterations"), 0.0);
-    EXPECT_TRUE(std::isfinite(r.stats.scalars.at("final_cost")));
+    for (const StatKey key : {plan_stat::iterations, plan_stat::final_cost, plan_stat::converged,
+                              plan_stat::solve_time})
+      ASSERT_TRUE(r.stats.scalars.contains(key)) << key.name;
+    EXPECT_GT(r.stats.scalars.at(plan_stat::iterations), 0.0);
+    EXPECT_TRUE(std::isfinite(r.stats.scalars.at(plan_stat::final_cost)));
   }
 }
 
@@ -252,8 +392,8 @@ TEST_P(NmpcBothFormulations, ValidActionOnDegenerateSnapshots) {
 TEST_P(NmpcBothFormulations, SameSnapshotAndSeedGiveSameAction) {
   // reset() forgets the warm start: the reset planner starts cold.
   test::expect_same_action_for_same_seed([this] { return planner(); }, 5, 8, [](const PlanResult& r) {
-    if (r.stats.scalars.count("warm_start")) {
-      EXPECT_EQ(r.stats.scalars.at("warm_start"), 0.0);
+    if (r.stats.scalars.contains(plan_stat::warm_start)) {
+      EXPECT_EQ(r.stats.scalars.at(plan_stat::warm_start), 0.0);
     }
   });
 }

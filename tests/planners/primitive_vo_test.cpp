@@ -31,12 +31,7 @@ double oracle_gap(const Snapshot& s, const BodyRate& rate, double dt) {
 }
 
 void check_against_oracle(Kinematics model) {
-  auto problem = test::paper_problem();
-  problem->robot_limits.model = model;
-  problem->robot_limits.max_accel = 2.5;
-  problem->robot_limits.max_angular_accel = 3.2;
-  problem->robot_limits.max_wheel_accel = 2.5;
-  problem->robot_limits.max_wheel_speed = 0.3;
+  const auto problem = test::rate_model_problem(model);
   VoSettings settings;
   settings.geometry = VoGeometry::cone;
   Rng rng(derive_seed(13, to_string(model)));
@@ -45,8 +40,7 @@ void check_against_oracle(Kinematics model) {
   int kept = 0, refused = 0, unsafe_refused = 0;
   for (int scene = 0; scene < 300; ++scene) {
     Snapshot s = test::random_snapshot_with_close_obstacles(*problem, rng);
-    s.robot.max_turn_rate = model == Kinematics::diff_drive ? 2 * 0.3 / 0.16 : 1.9;
-    s.robot.min_speed = model == Kinematics::diff_drive ? -0.3 : -0.1;
+    test::set_rate_model_robot(s, model);
     s.robot.speed = rng.uniform(0.0, 0.3);
     s.robot.turn_rate = rng.uniform(-1.5, 1.5);
     for (ObstacleView& o : s.obstacles) o.max_speed = rng.uniform(0.0, 0.3);

@@ -68,7 +68,8 @@ TEST(RobotModels, EveryPlannerOnEveryModelRunsToAnOutcome) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> planners = {
       {"straight", {}}, {"stop", {}}, {"vo_planner", {}}, {"dwa", {}},
       {"mcts", {"simulations=10", "depth=10"}}, {"mcts_vo_tree", {"simulations=10", "depth=10"}},
-      {"mcts_vo_rollout", {"simulations=10", "depth=10"}}, {"mcts_vo2", {"simulations=10", "depth=10"}}};
+      {"mcts_vo_rollout", {"simulations=10", "depth=10"}}, {"mcts_vo2", {"simulations=10", "depth=10"}},
+      {"nmpc", {"horizon=20", "controls=8", "max_evaluations=40"}}};
   for (const Kinematics k : kModels) {
     const Scenario s = load_scenario(scenario_path(paper_file(k)));
     for (const auto& [planner, sets] : planners) {

@@ -26,6 +26,24 @@ inline std::unique_ptr<ProblemSpec> paper_problem() {
   return p;
 }
 
+/// The paper's problem with a rate model's robot: acceleration limits that
+/// bind within a step, wheels 0.16 m apart as the paper_diff_drive robot's.
+inline std::unique_ptr<ProblemSpec> rate_model_problem(Kinematics model) {
+  auto p = paper_problem();
+  p->robot_limits.model = model;
+  p->robot_limits.max_accel = 2.5;
+  p->robot_limits.max_angular_accel = 3.2;
+  p->robot_limits.max_wheel_accel = 2.5;
+  p->robot_limits.max_wheel_speed = 0.3;
+  return p;
+}
+
+/// A rate model's robot limits on a snapshot (RobotState's share of them).
+inline void set_rate_model_robot(Snapshot& s, Kinematics model) {
+  s.robot.max_turn_rate = model == Kinematics::diff_drive ? 2 * 0.3 / 0.16 : 1.9;
+  s.robot.min_speed = model == Kinematics::diff_drive ? -0.3 : -0.1;
+}
+
 /// The robot at `robot` with `heading` (rad), at rest, and no obstacles.
 inline Snapshot snapshot_at(const ProblemSpec& problem, const Vec2& robot, double heading) {
   Snapshot s;

@@ -72,7 +72,7 @@ inline EpisodeRecord moving_record(int steps, int obstacles = 10) {
     s.obstacles = obstacles_at(k + 1);
     s.reward = -(r.world.goal - s.robot.position).norm() / (10 * std::sqrt(2.0));
     s.planning_time = 0.001;
-    s.stats.scalars = {{"depth", 1.0}};
+    s.stats.scalars.set(StatKey{"depth"}, 1.0);
     s.stats.vo_computed = true;
     s.stats.safe_forward = {{heading - 1.0, heading + 0.4}};
     // Action headings safe at the backward speed (the robot then moves along heading + pi).

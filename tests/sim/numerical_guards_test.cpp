@@ -13,6 +13,10 @@
 namespace vomcts {
 namespace {
 
+/// The statistics of the spoiled test planner below.
+constexpr StatKey kVisits{"visits"};
+constexpr StatKey kQBest{"q_best"};
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -25,7 +29,7 @@ class SpoiledPlanner final : public Planner {
     ++calls;
     PlanResult r;
     r.action = {s.robot.max_speed, 0.0};
-    r.stats.scalars["visits"] = 10.0;
+    r.stats.scalars.set(kVisits, 10.0);
     r.stats.vo_computed = true;
     r.stats.safe_forward = {{-0.5, 0.5}};
     r.stats.root_actions = {{{0.3, 0.0}, 1.5, 10}};
@@ -65,14 +69,14 @@ TEST(NumericalGuards, BaselineRunsCleanly) {
   const auto r = run_spoiled([](PlanResult&) {});
   EXPECT_EQ(r.summary.warnings, 0);
   EXPECT_NEAR(r.steps.back().robot.position.x(), 2.0 + 4 * 0.3, 1e-12);
-  EXPECT_EQ(r.steps.back().stats.scalars.at("visits"), 10.0);
+  EXPECT_EQ(r.steps.back().stats.scalars.at(kVisits), 10.0);
 }
 
 TEST(NumericalGuards, NaNStatisticIsDroppedAndStops) {
-  const auto r = run_spoiled([](PlanResult& p) { p.stats.scalars["q_best"] = kNaN; });
+  const auto r = run_spoiled([](PlanResult& p) { p.stats.scalars.set(kQBest, kNaN); });
   expect_stopped_with_warnings(r, "non-finite planner statistics ('q_best')");
-  EXPECT_EQ(r.steps[0].stats.scalars.count("q_best"), 0u);
-  EXPECT_EQ(r.steps[0].stats.scalars.at("visits"), 10.0);  // the finite ones stay
+  EXPECT_EQ(r.steps[0].stats.scalars.contains(kQBest), 0u);
+  EXPECT_EQ(r.steps[0].stats.scalars.at(kVisits), 10.0);  // the finite ones stay
 }
 
 TEST(NumericalGuards, InfiniteRootActionValueIsDroppedAndStops) {

@@ -173,10 +173,11 @@ TEST(RobotModels, ContactOnTheArcThatTheChordWouldMissIsFound) {
 
 TEST(RobotModels, APlannerOfAnotherModelIsRefusedAtStartNamingWhatItSupports) {
   const Scenario s = parse_scenario(open_field(kUnicycle), "uni.yaml");
-  auto nmpc = make_planner("nmpc", default_params("nmpc"));
+  // nmpc_reference is the authors' formulation for the paper's robot only.
+  auto nmpc = make_planner("nmpc_reference", default_params("nmpc_reference"));
   try {
     run_episode(s, *nmpc, RunOptions{});
-    FAIL() << "nmpc ran on a unicycle";
+    FAIL() << "nmpc_reference ran on a unicycle";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("does not support robot.kinematics unicycle"), std::string::npos)
         << e.what();
