@@ -8,6 +8,7 @@
 #include "planners/mcts/mcts.hpp"
 #include "planners/mcts/model.hpp"
 #include "planners/vo/escape.hpp"
+#include "planners/stat_keys.hpp"
 
 namespace vomcts {
 
@@ -490,9 +491,9 @@ PlanResult MctsVoPlusPlanner::plan(const Snapshot& snapshot, Rng& rng) {
   // The obstacles within range, in snapshot order: the model, Algorithm 1's
   // world and the predicted worlds index them alike.
   t.kept.clear();
-  const double range2 = s.vo.obstacle_range * s.vo.obstacle_range;
   for (const ObstacleView& o : snapshot.obstacles)
-    if ((o.position - snapshot.robot.position).squaredNorm() <= range2) t.kept.push_back(&o);
+    if (within_obstacle_range(snapshot.robot.position, o.position, s.vo.obstacle_range))
+      t.kept.push_back(&o);
   t.observed.build(snapshot, s.vo);  // the same range test, the same order
   VOMCTS_CHECK(t.observed.x.size() == t.kept.size(), "mcts_vo_plus: obstacle range mismatch");
   t.model.build(snapshot, s, t.tracker, t.kept);
@@ -553,16 +554,16 @@ PlanResult MctsVoPlusPlanner::plan(const Snapshot& snapshot, Rng& rng) {
   }
   result.action = best ? best->action : t.edges[root.first_edge].action;
   auto& sc = result.stats.scalars;
-  sc["simulations"] = s.simulations;
-  sc["tree_size"] = static_cast<double>(t.nodes.size());
-  sc["tree_depth"] = t.deepest;
-  sc["root_actions"] = root.edge_count;
-  sc["safe_actions"] = safe;
-  sc["best_q"] = best ? best->q : 0.0;
-  sc["nothing_safe"] = t.root_nothing_safe ? 1.0 : 0.0;
-  sc["predicted_traps"] = t.predicted_traps;
-  sc["two_step_dropped"] = t.two_step_dropped;
-  sc["obstacles_modelled"] = static_cast<double>(t.model.obstacle_count());
+  sc.set(plan_stat::simulations, s.simulations);
+  sc.set(plan_stat::tree_size, static_cast<double>(t.nodes.size()));
+  sc.set(plan_stat::tree_depth, t.deepest);
+  sc.set(plan_stat::root_actions, root.edge_count);
+  sc.set(plan_stat::safe_actions, safe);
+  sc.set(plan_stat::best_q, best ? best->q : 0.0);
+  sc.set(plan_stat::nothing_safe, t.root_nothing_safe ? 1.0 : 0.0);
+  sc.set(plan_stat::predicted_traps, t.predicted_traps);
+  sc.set(plan_stat::two_step_dropped, t.two_step_dropped);
+  sc.set(plan_stat::obstacles_modelled, static_cast<double>(t.model.obstacle_count()));
   result.stats.safe_forward = t.root_vo.forward;
   result.stats.safe_backward = t.root_vo.backward;
   result.stats.vo_computed = true;

@@ -16,6 +16,10 @@ inline constexpr StatKey safe_actions{"safe_actions"};
 inline constexpr StatKey best_q{"best_q"};
 inline constexpr StatKey obstacles_modelled{"obstacles_modelled"};
 
+// mcts_vo_plus (also simulations ... obstacles_modelled and nothing_safe).
+inline constexpr StatKey predicted_traps{"predicted_traps"};
+inline constexpr StatKey two_step_dropped{"two_step_dropped"};
+
 // The VO fallback, shared by every VO planner (planners/vo/escape).
 inline constexpr StatKey nothing_safe{"nothing_safe"};
 inline constexpr StatKey escape_actions{"escape_actions"};
