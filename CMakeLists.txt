@@ -10,6 +10,17 @@ endif()
 
 option(VOMCTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VOMCTS_BUILD_RENDER "Build the OSMesa renderer" ON)
+# The Python package (python/, docs/python.md): on when pybind11 and NumPy
+# are found for Python_EXECUTABLE. Debian's interpreter by default: `python3`
+# on PATH may be another one without NumPy (a pyenv shim, say).
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the vomcts package is built for")
+find_package(Python 3.9 COMPONENTS Interpreter Development NumPy)
+find_package(pybind11 CONFIG QUIET)
+set(VOMCTS_PYTHON_DEFAULT OFF)
+if(Python_FOUND AND Python_NumPy_FOUND AND pybind11_FOUND)
+  set(VOMCTS_PYTHON_DEFAULT ON)
+endif()
+option(VOMCTS_PYTHON "Build the vomcts Python package into build/python/vomcts" ${VOMCTS_PYTHON_DEFAULT})
 
 # Warnings apply to our targets only (third-party headers are SYSTEM includes).
 add_library(vomcts_warnings INTERFACE)
@@ -53,6 +64,14 @@ if(VOMCTS_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
+if(VOMCTS_PYTHON)
+  if(VOMCTS_SANITIZE)
+    message(STATUS "vomcts: the Python package is not built with the sanitizers (an ASan extension cannot load into an uninstrumented interpreter)")
+    set(VOMCTS_PYTHON OFF)
+  else()
+    add_subdirectory(python)
+  endif()
+endif()
 if(VOMCTS_FUZZ)
   add_subdirectory(fuzz)
 endif()

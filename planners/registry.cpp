@@ -82,4 +82,14 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const Params& par
   return planner;
 }
 
+const char* param_type_name(ParamType t) {
+  switch (t) {
+    case ParamType::real: return "real";
+    case ParamType::integer: return "int";
+    case ParamType::boolean: return "bool";
+    case ParamType::choice: return "choice";
+  }
+  return "?";
+}
+
 }  // namespace vomcts

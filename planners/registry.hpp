@@ -32,6 +32,10 @@ const PlannerInfo& find_planner(const std::string& name);
 /// Default parameters of `name`.
 Params default_params(const std::string& name);
 
+/// "real" / "int" / "bool" / "choice": a parameter's type as `vomcts
+/// planners` (and the Python vomcts.planners()) list it.
+const char* param_type_name(ParamType type);
+
 /// Builds `name` with `params` (from default_params(name), possibly modified).
 /// A plugin planner's factory that throws, or returns nothing, becomes a
 /// vomcts::Error naming the planner and its plugin file.

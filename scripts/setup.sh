@@ -21,6 +21,9 @@ PACKAGES=(
   gnuplot-nox         # sweep figures
   clang libclang-rt-14-dev  # libFuzzer and sanitizer runtimes
   dpkg-dev            # cpack -G DEB: dpkg-shlibdeps derives the Depends
+  pybind11-dev python3-dev python3-numpy  # the vomcts Python package (python/)
+  python3-pytest      # its tests (tests/python)
+  python3-setuptools python3-pip python3-venv  # pip install --no-build-isolation . into a venv
 )
 
 missing=()

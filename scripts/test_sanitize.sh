@@ -7,7 +7,9 @@
 # ~25 s normally and ~110 s here; it runs in the normal build. Also left out:
 # the `sdk` label (install + out-of-tree example, .deb): the installed
 # libraries would be instrumented and the user's project is not, so the link
-# means nothing; both run in the normal build.
+# means nothing; both run in the normal build. And the `python` label: an
+# ASan-built extension cannot load into the uninstrumented interpreter (the
+# sanitized build does not build the package at all; this keeps it so).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SOURCE_DIR=$PWD
@@ -20,4 +22,4 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SOURCE_DIR/scripts/lsan_suppressions.txt:print_suppressions=0}
 EXCLUDE=${VOMCTS_ASAN_EXCLUDE:-'^Behaviour\.StaticObstaclesVoPlannersNeverCollide$'}
-nice ctest --output-on-failure -j"$JOBS" --timeout 900 -E "$EXCLUDE" -LE "^sdk$"
+nice ctest --output-on-failure -j"$JOBS" --timeout 900 -E "$EXCLUDE" -LE "^(sdk|python)$"

@@ -107,104 +107,151 @@ EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed) {
   return r;
 }
 
-EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunOptions& options) {
-  World world(scenario, options.seed);
-  EpisodeRecord record;
-  fill_header(record, scenario, world, options.seed);
-  record.planner = options.planner_name.empty() ? planner.name() : options.planner_name;
-  record.planner_params = options.planner_params.values();
+namespace {
+EpisodeRecord header_record(const Scenario& scenario, const World& world, const RunOptions& options) {
+  EpisodeRecord r;
+  fill_header(r, scenario, world, options.seed);
+  r.planner = options.planner_name;
+  r.planner_params = options.planner_params.values();
+  return r;
+}
+}  // namespace
 
-  const ProblemSpec& problem = world.problem();
-  const int max_steps = options.max_steps > 0 ? options.max_steps : problem.max_steps;
-  const double d_max = problem.distance_scale();
-  EpisodeSummary& sum = record.summary;
+Episode::Episode(const Scenario& scenario, const RunOptions& options)
+    : options_(options),
+      world_(std::make_unique<World>(scenario, options.seed)),
+      record_(header_record(scenario, *world_, options)),
+      metrics_(record_.world, record_.initial_robot) {
+  const ProblemSpec& problem = world_->problem();
+  max_steps_ = options.max_steps > 0 ? options.max_steps : problem.max_steps;
+  d_max_ = problem.distance_scale();
+  EpisodeSummary& sum = record_.summary;
   sum.outcome = Outcome::timeout;
-  sum.min_clearance = world.clearance();
-  Fnv1a64 hash;
-  hash_episode_state(hash, -1, record.initial_robot, record.initial_obstacles);
-
-  const Kinematics model = problem.robot_limits.model;
-  if (!planner.supports(model)) {
-    std::string supported;
-    for (const Kinematics k : {Kinematics::heading_jump, Kinematics::unicycle, Kinematics::diff_drive})
-      if (planner.supports(k)) supported += (supported.empty() ? "" : ", ") + std::string(to_string(k));
-    throw Error(detail::concat("planner '", record.planner, "' does not support robot.kinematics ",
-                               to_string(model), " (", scenario.path.empty() ? "scenario" : scenario.path,
-                               "); it supports: ", supported.empty() ? "none" : supported));
-  }
-  MetricAccumulator metrics(record.world, record.initial_robot);
-  planner.reset();
+  sum.min_clearance = world_->clearance();
+  hash_episode_state(hash_, -1, record_.initial_robot, record_.initial_obstacles);
+  previous_position_ = record_.initial_robot.position;
   // The summary as of the steps so far, so an observer sees a consistent record.
-  double planning_total = 0.0;
-  const auto settle_summary = [&] {
-    sum.mean_planning_time = sum.steps > 0 ? planning_total / sum.steps : 0.0;
-    sum.hash = hash.value();
-    sum.metrics = metrics.finish(sum);
-  };
-  if (options.on_step) {
-    settle_summary();
-    options.on_step(record, nullptr);
-  }
-  Vec2 previous_position = record.initial_robot.position;
-  double discount = 1.0;
-  for (int k = 0; k < max_steps; ++k) {
-    StepRecord st;
-    st.step = k;
-    st.time = k * problem.dt;
-    const Snapshot snap = world.snapshot();
-    Rng rng(derive_seed(options.seed, "planner", static_cast<std::uint64_t>(k)));
-
-    PlanResult plan = guarded_plan(planner, snap, rng, st.warnings, &st.planning_time);
-
-    const WorldStepResult res = world.step(plan.action);
-    st.action = res.executed;
-    if (st.action.model == Kinematics::heading_jump) st.action.heading = wrap_angle(st.action.heading);
-    st.requested = res.requested;
-    if (res.requested && res.event != StepEvent::invalid_action) ++sum.clamped_commands;
-    st.robot = world.robot();
-    st.obstacles = world.obstacles();
-    st.removed = res.removed;
-    st.contacts = res.contacts;
-    st.stats = std::move(plan.stats);
-    st.warnings.insert(st.warnings.end(), res.warnings.begin(), res.warnings.end());
-    st.reward = step_reward(problem.reward, res.event, st.robot.position, problem.goal, d_max);
-
-    sum.discounted_return += discount * st.reward;
-    sum.undiscounted_return += st.reward;
-    discount *= problem.reward.gamma;
-    sum.path_length += (st.robot.position - previous_position).norm();
-    previous_position = st.robot.position;
-    sum.min_clearance = std::min(sum.min_clearance, world.clearance());
-    sum.contacts += static_cast<int>(res.contacts.size());
-    for (const ContactEvent& c : res.contacts)
-      if (c.missed_by_step_end) ++sum.contacts_missed_by_step_end;
-    sum.warnings += static_cast<int>(st.warnings.size());
-    planning_total += st.planning_time;
-    sum.max_planning_time = std::max(sum.max_planning_time, st.planning_time);
-    sum.steps = k + 1;
-    hash_episode_state(hash, k, st.robot, st.obstacles);
-    metrics.add_step(st);
-
-    const StepEvent event = res.event;
-    if (res.ending && event != StepEvent::none) sum.collision = res.ending;
-    if (event == StepEvent::collision) {
-      // The reference's two flags: any collision, and a collision while the robot moved.
-      sum.any_collision = true;
-      sum.collided_while_moving = res.ending && res.ending->robot_moving;
-    }
-    if (options.keep_steps) record.steps.push_back(std::move(st));
-    if (event == StepEvent::goal) sum.outcome = Outcome::success;
-    if (event == StepEvent::collision) sum.outcome = Outcome::collision;
-    if (event == StepEvent::out_of_bounds) sum.outcome = Outcome::out_of_bounds;
-    if (event == StepEvent::invalid_action) sum.outcome = Outcome::invalid_action;
-    if (options.on_step) {
-      settle_summary();
-      options.on_step(record, options.keep_steps ? &record.steps.back() : &st);
-    }
-    if (event != StepEvent::none) break;
-  }
   settle_summary();
-  return record;
+  if (options_.on_step) options_.on_step(record_, nullptr);
+}
+
+Episode::~Episode() = default;
+
+const ProblemSpec& Episode::problem() const { return world_->problem(); }
+
+Snapshot Episode::snapshot() const { return world_->snapshot(); }
+
+Rng Episode::planner_rng() const {
+  return Rng(derive_seed(options_.seed, "planner", static_cast<std::uint64_t>(steps())));
+}
+
+void Episode::settle_summary() {
+  EpisodeSummary& sum = record_.summary;
+  sum.mean_planning_time = sum.steps > 0 ? planning_total_ / sum.steps : 0.0;
+  sum.hash = hash_.value();
+  sum.metrics = metrics_.finish(sum);
+}
+
+void Episode::check_supports(const Planner& planner, const std::string& planner_name) const {
+  const Kinematics model = problem().robot_limits.model;
+  if (planner.supports(model)) return;
+  std::string supported;
+  for (const Kinematics k : {Kinematics::heading_jump, Kinematics::unicycle, Kinematics::diff_drive})
+    if (planner.supports(k)) supported += (supported.empty() ? "" : ", ") + std::string(to_string(k));
+  const std::string& path = record_.scenario_file;
+  throw Error(detail::concat("planner '", planner_name, "' does not support robot.kinematics ",
+                             to_string(model), " (", path.empty() ? "scenario" : path,
+                             "); it supports: ", supported.empty() ? "none" : supported));
+}
+
+const StepRecord& Episode::step(Planner& planner) {
+  VOMCTS_CHECK(!done(), "episode: step after the episode ended (", steps(), " steps, outcome ",
+               to_string(record_.summary.outcome), ")");
+  const Snapshot snap = world_->snapshot();
+  Rng rng = planner_rng();
+  std::vector<std::string> warnings;
+  double planning_time = 0.0;
+  PlanResult plan = guarded_plan(planner, snap, rng, warnings, &planning_time);
+  return step(std::move(plan), std::move(warnings), planning_time);
+}
+
+const StepRecord& Episode::step(PlanResult plan, std::vector<std::string> warnings,
+                                double planning_time) {
+  VOMCTS_CHECK(!done(), "episode: step after the episode ended (", steps(), " steps, outcome ",
+               to_string(record_.summary.outcome), ")");
+  const ProblemSpec& problem = world_->problem();
+  EpisodeSummary& sum = record_.summary;
+  const int k = sum.steps;
+  StepRecord st;
+  st.step = k;
+  st.time = k * problem.dt;
+  st.warnings = std::move(warnings);
+  st.planning_time = planning_time;
+
+  const WorldStepResult res = world_->step(plan.action);
+  st.action = res.executed;
+  if (st.action.model == Kinematics::heading_jump) st.action.heading = wrap_angle(st.action.heading);
+  st.requested = res.requested;
+  if (res.requested && res.event != StepEvent::invalid_action) ++sum.clamped_commands;
+  st.robot = world_->robot();
+  st.obstacles = world_->obstacles();
+  st.removed = res.removed;
+  st.contacts = res.contacts;
+  st.stats = std::move(plan.stats);
+  st.warnings.insert(st.warnings.end(), res.warnings.begin(), res.warnings.end());
+  st.reward = step_reward(problem.reward, res.event, st.robot.position, problem.goal, d_max_);
+
+  sum.discounted_return += discount_ * st.reward;
+  sum.undiscounted_return += st.reward;
+  discount_ *= problem.reward.gamma;
+  sum.path_length += (st.robot.position - previous_position_).norm();
+  previous_position_ = st.robot.position;
+  sum.min_clearance = std::min(sum.min_clearance, world_->clearance());
+  sum.contacts += static_cast<int>(res.contacts.size());
+  for (const ContactEvent& c : res.contacts)
+    if (c.missed_by_step_end) ++sum.contacts_missed_by_step_end;
+  sum.warnings += static_cast<int>(st.warnings.size());
+  planning_total_ += st.planning_time;
+  sum.max_planning_time = std::max(sum.max_planning_time, st.planning_time);
+  sum.steps = k + 1;
+  hash_episode_state(hash_, k, st.robot, st.obstacles);
+  metrics_.add_step(st);
+
+  const StepEvent event = res.event;
+  last_event_ = event;
+  if (res.ending && event != StepEvent::none) sum.collision = res.ending;
+  if (event == StepEvent::collision) {
+    // The reference's two flags: any collision, and a collision while the robot moved.
+    sum.any_collision = true;
+    sum.collided_while_moving = res.ending && res.ending->robot_moving;
+  }
+  if (event == StepEvent::goal) sum.outcome = Outcome::success;
+  if (event == StepEvent::collision) sum.outcome = Outcome::collision;
+  if (event == StepEvent::out_of_bounds) sum.outcome = Outcome::out_of_bounds;
+  if (event == StepEvent::invalid_action) sum.outcome = Outcome::invalid_action;
+  if (event != StepEvent::none) ended_ = true;
+  const StepRecord* kept = &last_step_;
+  if (options_.keep_steps) {
+    record_.steps.push_back(std::move(st));
+    kept = &record_.steps.back();
+  } else {
+    last_step_ = std::move(st);
+  }
+  if (options_.on_step) {
+    settle_summary();
+    options_.on_step(record_, kept);
+  }
+  return *kept;
+}
+
+EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunOptions& options) {
+  RunOptions named = options;
+  if (named.planner_name.empty()) named.planner_name = planner.name();
+  Episode episode(scenario, named);
+  episode.check_supports(planner, named.planner_name);
+  planner.reset();
+  while (!episode.done()) episode.step(planner);
+  return episode.take_record();
 }
 
 }  // namespace vomcts

@@ -3,6 +3,7 @@
 // reward -> termination, recorded step by step.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,75 @@ struct RunOptions {
   int max_steps = 0;               ///< 0: the scenario's
   bool keep_steps = true;          ///< false: summary only (sweeps), hash still computed
   StepObserver on_step;            ///< optional, see StepObserver
+};
+
+class World;
+
+/// One episode stepped from outside, one decision at a time: the loop
+/// run_episode() runs, and what the Python binding's Env drives, so both
+/// record and hash the same steps. `scenario` must outlive the episode.
+class Episode {
+ public:
+  /// Builds the world for options.seed and the record's header; calls
+  /// options.on_step with the initial state.
+  Episode(const Scenario& scenario, const RunOptions& options);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  const ProblemSpec& problem() const;
+  /// What the planner sees at the current step.
+  Snapshot snapshot() const;
+  /// The stream the planner draws from at the current step: derived from
+  /// (episode seed, "planner", step).
+  Rng planner_rng() const;
+  /// Steps taken so far.
+  int steps() const { return record_.summary.steps; }
+  /// The episode ended (goal, collision, out of bounds, invalid action) or
+  /// reached its step limit; step() is then an error.
+  bool done() const { return ended_ || steps() >= max_steps_; }
+  /// The step limit in force (options.max_steps, else the scenario's).
+  int max_steps() const { return max_steps_; }
+  /// How the last step ended (none before the first).
+  StepEvent last_event() const { return last_event_; }
+
+  /// Throws vomcts::Error naming the supported models unless `planner`
+  /// supports the scenario's robot model.
+  void check_supports(const Planner& planner, const std::string& planner_name) const;
+  /// One step of the loop with `planner`: guarded_plan() on the snapshot and
+  /// the step's stream, then step().
+  const StepRecord& step(Planner& planner);
+  /// One step with a decision taken elsewhere: `plan` is applied by the
+  /// world (which clamps or refuses it), `warnings` and `planning_time` (s)
+  /// go into the step record. Returns the step (valid until the next step).
+  const StepRecord& step(PlanResult plan, std::vector<std::string> warnings = {},
+                         double planning_time = 0.0);
+
+  /// The record so far, its summary settled to the steps taken.
+  const EpisodeRecord& record() {
+    settle_summary();
+    return record_;
+  }
+  EpisodeRecord take_record() {
+    settle_summary();
+    return std::move(record_);
+  }
+
+ private:
+  void settle_summary();
+  const RunOptions options_;
+  std::unique_ptr<World> world_;
+  EpisodeRecord record_;
+  MetricAccumulator metrics_;
+  Fnv1a64 hash_;
+  int max_steps_ = 0;
+  double d_max_ = 0.0;
+  double planning_total_ = 0.0;
+  double discount_ = 1.0;
+  Vec2 previous_position_ = Vec2::Zero();
+  bool ended_ = false;
+  StepEvent last_event_ = StepEvent::none;
+  StepRecord last_step_;  ///< the last step when steps are not kept
 };
 
 /// Runs one episode of `scenario` with `planner` (reset() first).

@@ -248,6 +248,35 @@ PlanStats stats_from(const json& j) {
 
 }  // namespace
 
+json summary_to_json(const EpisodeSummary& m) {
+  json summary = {{"outcome", to_string(m.outcome)},
+                  {"steps", m.steps},
+                  {"discounted_return", m.discounted_return},
+                  {"undiscounted_return", m.undiscounted_return},
+                  {"collided_while_moving", m.collided_while_moving},
+                  {"any_collision", m.any_collision},
+                  {"contacts", m.contacts},
+                  {"contacts_missed_by_step_end", m.contacts_missed_by_step_end},
+                  {"path_length", m.path_length},
+                  {"min_clearance", m.min_clearance},
+                  {"mean_planning_time", m.mean_planning_time},
+                  {"max_planning_time", m.max_planning_time},
+                  {"warnings", m.warnings},
+                  {"clamped_commands", m.clamped_commands},
+                  {"hash", hash_hex(m.hash)},
+                  {"metrics", metrics_json(m.metrics)}};
+  summary["collision"] = m.collision ? contact_json(*m.collision) : json(nullptr);
+  return summary;
+}
+
+json contact_to_json(const ContactEvent& c) { return contact_json(c); }
+
+json stats_to_json(const PlanStats& s) { return stats_json(s); }
+
+std::pair<double, double> command_numbers(const Action& a) { return command_pair(a); }
+
+Action command_of(Kinematics model, double first, double second) { return action_of(model, first, second); }
+
 json to_json(const EpisodeRecord& r) {
   json walls = json::array();
   for (const Segment& s : r.world.walls) walls.push_back(json::array({vec(s.a), vec(s.b)}));
@@ -284,25 +313,7 @@ json to_json(const EpisodeRecord& r) {
                      {"warnings", s.warnings}});
     if (s.requested) steps.back()["requested"] = action_json(*s.requested);
   }
-  const EpisodeSummary& m = r.summary;
-  json summary = {{"outcome", to_string(m.outcome)},
-                  {"steps", m.steps},
-                  {"discounted_return", m.discounted_return},
-                  {"undiscounted_return", m.undiscounted_return},
-                  {"collided_while_moving", m.collided_while_moving},
-                  {"any_collision", m.any_collision},
-                  {"contacts", m.contacts},
-                  {"contacts_missed_by_step_end", m.contacts_missed_by_step_end},
-                  {"path_length", m.path_length},
-                  {"min_clearance", m.min_clearance},
-                  {"mean_planning_time", m.mean_planning_time},
-                  {"max_planning_time", m.max_planning_time},
-                  {"warnings", m.warnings},
-                  {"clamped_commands", m.clamped_commands},
-                  {"hash", hash_hex(m.hash)},
-                  {"metrics", metrics_json(m.metrics)}};
-  summary["collision"] = m.collision ? contact_json(*m.collision) : json(nullptr);
-  return {{"header", header}, {"steps", steps}, {"summary", summary}};
+  return {{"header", header}, {"steps", steps}, {"summary", summary_to_json(r.summary)}};
 }
 
 EpisodeRecord record_from_json(const json& j) {

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -150,6 +151,15 @@ void hash_episode_state(Fnv1a64& h, std::int64_t step, const RobotPose& robot,
 std::string hash_hex(std::uint64_t h);
 
 nlohmann::json to_json(const EpisodeRecord& record);
+/// Parts of to_json(), for the Python binding's per-step info and summaries.
+nlohmann::json summary_to_json(const EpisodeSummary& summary);
+nlohmann::json contact_to_json(const ContactEvent& contact);
+nlohmann::json stats_to_json(const PlanStats& stats);
+/// The two numbers of a command, as records write them: heading_jump
+/// (speed, heading), unicycle (v, omega), diff_drive (left, right).
+std::pair<double, double> command_numbers(const Action& action);
+/// The command of `model` from its two numbers (the inverse).
+Action command_of(Kinematics model, double first, double second);
 /// Throws vomcts::Error naming the field when the JSON is not a record.
 EpisodeRecord record_from_json(const nlohmann::json& j);
 /// Writes the record atomically (temporary file, then rename).

@@ -74,3 +74,27 @@ set_tests_properties(hostile PROPERTIES LABELS hostile TIMEOUT 300)
 if(VOMCTS_SANITIZE)
   set_tests_properties(hostile PROPERTIES ENVIRONMENT VOMCTS_HOSTILE_NO_VLIMIT=1)
 endif()
+
+# The Python package (python/, docs/python.md): pytest with the interpreter
+# the extension was built for, and the two examples at quick settings.
+# Labelled python; the sanitizer run leaves the label out (an ASan-built
+# extension cannot load into an uninstrumented interpreter).
+if(VOMCTS_PYTHON)
+  set(VOMCTS_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "VOMCTS_BINARY=$<TARGET_FILE:vomcts>"
+      "VOMCTS_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  add_test(NAME python
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME python_example_my_planner
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/my_planner.py
+                   --seeds 2 --max-steps 15 --jobs 2
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME python_example_gym_loop
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/gym_loop.py
+                   --steps 8 --size 160 --out ${PROJECT_BINARY_DIR}/python_example_gym_loop.gif
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python python_example_my_planner python_example_gym_loop PROPERTIES
+                       LABELS python TIMEOUT 300 ENVIRONMENT "${VOMCTS_PY_ENV}")
+  set_tests_properties(python_example_my_planner PROPERTIES PASS_REGULAR_EXPRESSION "repulsive")
+  set_tests_properties(python_example_gym_loop PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*gif")
+endif()

@@ -8,18 +8,6 @@
 
 namespace vomcts::cli {
 
-namespace {
-const char* type_name(ParamType t) {
-  switch (t) {
-    case ParamType::real: return "real";
-    case ParamType::integer: return "int";
-    case ParamType::boolean: return "bool";
-    case ParamType::choice: return "choice";
-  }
-  return "?";
-}
-}  // namespace
-
 void add_planners_command(CLI::App& app, Action& chosen) {
   static std::vector<std::string> plugins;
   auto* cmd = app.add_subcommand("planners", "List planners and their parameters");
@@ -33,7 +21,7 @@ void add_planners_command(CLI::App& app, Action& chosen) {
           std::cout << " [plugin " << info.plugin_file << ", " << info.plugin_hash << "]";
         std::cout << "\n";
         for (const ParamSpec& p : info.params) {
-          std::cout << "  " << p.name << " (" << type_name(p.type) << ", default "
+          std::cout << "  " << p.name << " (" << param_type_name(p.type) << ", default "
                     << p.default_value;
           if (p.type == ParamType::real || p.type == ParamType::integer)
             std::cout << ", range [" << format_real(p.min) << ", " << format_real(p.max) << "]";
