@@ -19,7 +19,7 @@ class CMakeBuildPy(build_py):
         build_dir = os.environ.get("VOMCTS_PIP_BUILD_DIR", os.path.join(ROOT, "build", "pip"))
         args = os.environ.get("VOMCTS_CMAKE_ARGS", "").split()
         subprocess.check_call(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
-                               "-DVOMCTS_PYTHON=ON", "-DBUILD_TESTING=OFF",
+                               "-DVOMCTS_PYTHON=ON",
                                f"-DPython_EXECUTABLE={sys.executable}", *args])
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "vomcts_python",
                                f"-j{os.cpu_count() or 1}"])
