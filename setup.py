@@ -20,7 +20,9 @@ class CMakeBuildPy(build_py):
         args = os.environ.get("VOMCTS_CMAKE_ARGS", "").split()
         subprocess.check_call(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
                                "-DVOMCTS_PYTHON=ON",
-                               f"-DPython_EXECUTABLE={sys.executable}", *args])
+                               # a venv's python is a link to its base interpreter, whose ABI and
+                               # NumPy headers the extension is built for
+                               f"-DPython_EXECUTABLE={os.path.realpath(sys.executable)}", *args])
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "vomcts_python",
                                f"-j{os.cpu_count() or 1}"])
         built = os.path.join(build_dir, "python", "vomcts")
