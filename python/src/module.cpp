@@ -242,8 +242,11 @@ class PyPlanner : public Planner {
     if (py::hasattr(object_, "last_stats")) {
       const py::object stats = object_.attr("last_stats");
       if (py::isinstance<py::dict>(stats))
-        for (const auto& [k, v] : stats.cast<py::dict>())
-          result.stats.scalars[py::str(k).cast<std::string>()] = py::cast<double>(v);
+        for (const auto& [k, v] : stats.cast<py::dict>()) {
+          // A Python planner's statistic names are its own (no declared constants there).
+          const std::string key = py::str(k).cast<std::string>();
+          result.stats.scalars.set(StatKey{key}, py::cast<double>(v));
+        }
     }
     return result;
   }
