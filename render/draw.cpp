@@ -11,7 +11,8 @@ namespace vomcts::render {
 
 View::View(const Bounds& map, int width_px, int height_px, int header_px, int margin_px)
     : map_(map) {
-  VOMCTS_CHECK(map.width() > 0.0 && map.height() > 0.0, "render: empty map bounds");
+  VOMCTS_CHECK(map.width() > 0.0 && map.height() > 0.0, "render: empty map bounds (", map.min.x(), ", ", map.min.y(),
+               ") to (", map.max.x(), ", ", map.max.y(), ")");
   const double avail_w = width_px - 2.0 * margin_px;
   const double avail_h = height_px - header_px - 2.0 * margin_px;
   VOMCTS_CHECK(avail_w >= 16.0 && avail_h >= 16.0, "render: image ", width_px, "x", height_px,

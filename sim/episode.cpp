@@ -132,7 +132,7 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
                                to_string(model), " (", scenario.path.empty() ? "scenario" : scenario.path,
                                "); it supports: ", supported.empty() ? "none" : supported));
   }
-  MetricAccumulator metrics(record.world, record.initial_robot);
+  MetricAccumulator metrics(record.world, record.initial_robot, scenario.metrics);
   planner.reset();
   // The summary as of the steps so far, so an observer sees a consistent record.
   double planning_total = 0.0;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 #include "sim/record.hpp"
 
 namespace vomcts {
@@ -71,6 +72,20 @@ constexpr bool table_in_order() {
 }
 static_assert(table_in_order(), "kTable must list the metrics in MetricId order");
 
+// The accepted ranges: a near-miss band and the spaces up to 100 m (beyond
+// any map of interest), a stall speed up to 10 m/s; 0 switches a metric's
+// threshold off (nothing is below 0).
+constexpr std::array<MetricSettingInfo, 4> kSettings = {{
+    {"near_miss", "m", &MetricSettings::near_miss, 0.0, 100.0,
+     "a step end with obstacle clearance in [0, near_miss) counts as a near miss"},
+    {"intimate_space", "m", &MetricSettings::intimate_space, 0.0, 100.0,
+     "clearance below this is within the intimate space"},
+    {"personal_space", "m", &MetricSettings::personal_space, 0.0, 100.0,
+     "clearance below this is within the personal space"},
+    {"stall_speed", "m/s", &MetricSettings::stall_speed, 0.0, 10.0,
+     "slower than this, away from the goal, is stalled"},
+}};
+
 /// Below this a displacement has no direction (m).
 constexpr double kStillDistance = 1e-9;
 
@@ -85,6 +100,43 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+const std::array<MetricSettingInfo, 4>& metric_setting_table() { return kSettings; }
+
+const MetricSettingInfo* metric_setting_from_name(std::string_view name) {
+  for (const MetricSettingInfo& s : kSettings)
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+std::string metric_setting_names() {
+  std::string out;
+  for (const MetricSettingInfo& s : kSettings) out += (out.empty() ? "" : ", ") + std::string(s.name);
+  return out;
+}
+
+std::string metric_settings_problem(const MetricSettings& s) {
+  if (s.intimate_space > s.personal_space)
+    return detail::concat("intimate_space (", s.intimate_space, " m) exceeds personal_space (",
+                          s.personal_space, " m): the intimate space lies within the personal space");
+  return "";
+}
+
+void apply_metric_assignment(MetricSettings& s, const std::string& assignment, const std::string& what) {
+  const std::size_t eq = assignment.find('=');
+  VOMCTS_CHECK(eq != std::string::npos, what, ": expected NAME=VALUE, got '", assignment.substr(0, 64),
+               "' (names: ", metric_setting_names(), ")");
+  const std::string name = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  const MetricSettingInfo* info = metric_setting_from_name(name);
+  VOMCTS_CHECK(info, what, ": unknown metric setting '", name.substr(0, 64), "' (known: ",
+               metric_setting_names(), ")");
+  const std::optional<double> v = parse_real(text);
+  VOMCTS_CHECK(v && *v >= info->min && *v <= info->max, what, ": ", name, "=", text.substr(0, 64),
+               ": expected a number in [", info->min, ", ", info->max, "] ", info->unit);
+  s.*(info->field) = *v;
+  const std::string problem = metric_settings_problem(s);
+  VOMCTS_CHECK(problem.empty(), what, ": ", problem);
 }
 
 const MetricInfo& metric_info(MetricId id) { return kTable[static_cast<std::size_t>(id)]; }
@@ -267,8 +319,10 @@ void set_planning_metrics(EpisodeMetrics& m, std::vector<double> times) {
   m[MetricId::planning_time_max] = times.back();
 }
 
-EpisodeMetrics metrics_of_record(const EpisodeRecord& record) {
-  MetricAccumulator acc(record.world, record.initial_robot);
+EpisodeMetrics metrics_of_record(const EpisodeRecord& record) { return metrics_of_record(record, {}); }
+
+EpisodeMetrics metrics_of_record(const EpisodeRecord& record, const MetricSettings& settings) {
+  MetricAccumulator acc(record.world, record.initial_robot, settings);
   for (const StepRecord& s : record.steps) acc.add_step(s);
   EpisodeMetrics m = acc.finish(record.summary);
   if (static_cast<int>(record.steps.size()) != record.summary.steps) {
@@ -283,12 +337,24 @@ nlohmann::json metrics_json(const EpisodeMetrics& m) {
   nlohmann::json values = nlohmann::json::object();
   for (const MetricInfo& info : kTable)
     if (const auto& v = m[info.id]; v && std::isfinite(*v)) values[info.name] = *v;
-  return {{"values", values},
-          {"settings",
-           {{"near_miss", m.settings.near_miss},
-            {"intimate_space", m.settings.intimate_space},
-            {"personal_space", m.settings.personal_space},
-            {"stall_speed", m.settings.stall_speed}}}};
+  return {{"values", values}, {"settings", metric_settings_json(m.settings)}};
+}
+
+nlohmann::json metric_settings_json(const MetricSettings& s) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const MetricSettingInfo& info : kSettings) out[info.name] = s.*(info.field);
+  return out;
+}
+
+MetricSettings metric_settings_from_json(const nlohmann::json& j) {
+  VOMCTS_CHECK(j.is_object(), "metrics.settings: expected an object, got ", j.dump().substr(0, 64));
+  MetricSettings s;
+  for (const MetricSettingInfo& info : kSettings) {
+    VOMCTS_CHECK(j.contains(info.name) && j.at(info.name).is_number(), "metrics.settings.", info.name,
+                 ": expected a number");
+    s.*(info.field) = j.at(info.name).get<double>();
+  }
+  return s;
 }
 
 void metric_values_from_json(const nlohmann::json& values, EpisodeMetrics& m) {
@@ -304,11 +370,7 @@ void metric_values_from_json(const nlohmann::json& values, EpisodeMetrics& m) {
 EpisodeMetrics metrics_from_json(const nlohmann::json& j) {
   EpisodeMetrics m;
   metric_values_from_json(j.at("values"), m);
-  const nlohmann::json& s = j.at("settings");
-  m.settings.near_miss = s.at("near_miss").get<double>();
-  m.settings.intimate_space = s.at("intimate_space").get<double>();
-  m.settings.personal_space = s.at("personal_space").get<double>();
-  m.settings.stall_speed = s.at("stall_speed").get<double>();
+  m.settings = metric_settings_from_json(j.at("settings"));
   return m;
 }
 

@@ -85,13 +85,39 @@ std::string metric_names();
 /// "spl,jerk_mean" -> their ids; throws vomcts::Error naming `what` and an unknown or empty name.
 std::vector<MetricId> parse_metric_list(std::string_view text, const std::string& what);
 
-/// The thresholds metrics use, written once. The record keeps the values used.
+/// The thresholds metrics use, each default written once (here). Set from a
+/// scenario's `metrics:` block and `vomcts run/replay --metric NAME=VALUE`;
+/// the record keeps the values used. They change metric values only, never
+/// the episode (its trajectory and hash).
 struct MetricSettings {
   double near_miss = 0.2;        ///< m: a step end with obstacle clearance in [0, this) is a near miss
   double intimate_space = 0.45;  ///< m: clearance below this is within intimate space (Hall 1966)
   double personal_space = 1.2;   ///< m: clearance below this is within personal space (Hall 1966)
   double stall_speed = 0.01;     ///< m/s: slower than this (and not at the goal) is stalled
+
+  bool operator==(const MetricSettings&) const = default;
 };
+
+/// One setting of MetricSettings, by name: the scenario block, the CLI and
+/// the JSON all go through this table.
+struct MetricSettingInfo {
+  const char* name;   ///< "near_miss": key in `metrics:`, name in --metric
+  const char* unit;   ///< "m", "m/s"
+  double MetricSettings::*field;
+  double min, max;    ///< accepted range, inclusive
+  const char* summary;
+};
+const std::array<MetricSettingInfo, 4>& metric_setting_table();
+/// The setting called `name`, or nullptr.
+const MetricSettingInfo* metric_setting_from_name(std::string_view name);
+/// "near_miss, intimate_space, ...": for error messages.
+std::string metric_setting_names();
+/// Empty when `s` is consistent, else what is wrong (intimate_space must not
+/// exceed personal_space: intimate space lies within personal space).
+std::string metric_settings_problem(const MetricSettings& s);
+/// Applies "name=value" (the --metric option) to `s`; throws vomcts::Error
+/// naming `what`, the setting, the value and the accepted range.
+void apply_metric_assignment(MetricSettings& s, const std::string& assignment, const std::string& what);
 
 /// One episode's metric values; a metric the record cannot support (an old
 /// record without obstacle velocities, time to goal of a failed episode) is
@@ -145,6 +171,8 @@ class MetricAccumulator {
 /// The metrics of a record with its steps (old records included); a record
 /// kept without its steps has only the outcome metrics and time to goal.
 EpisodeMetrics metrics_of_record(const EpisodeRecord& record);
+/// Same with other thresholds (`vomcts replay --metric`).
+EpisodeMetrics metrics_of_record(const EpisodeRecord& record, const MetricSettings& settings);
 
 /// Sets the outcome metrics (success ... out_of_bounds). The collision kinds
 /// and fault need the ending body and fault; when a collision's are unknown
@@ -162,6 +190,11 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q);
 /// `dv` (m/s) first touch, keeping their velocities, when their radii sum to
 /// `contact_distance` (m): 0 when already touching, nullopt when they never do.
 std::optional<double> time_to_contact(const Vec2& dp, const Vec2& dv, double contact_distance);
+
+/// {"near_miss": 0.2, ...}: every setting.
+nlohmann::json metric_settings_json(const MetricSettings& s);
+/// Reads metric_settings_json() output; throws vomcts::Error on a missing or non-number setting.
+MetricSettings metric_settings_from_json(const nlohmann::json& j);
 
 /// {"name": value, ...} for the present values, and the settings used.
 nlohmann::json metrics_json(const EpisodeMetrics& m);

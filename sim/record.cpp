@@ -1,5 +1,6 @@
 #include "sim/record.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -306,6 +307,8 @@ json to_json(const EpisodeRecord& r) {
 }
 
 EpisodeRecord record_from_json(const json& j) {
+  // The JSON path being read, so an error says where: "steps[12].contacts[0]".
+  std::string where = "header";
   try {
     EpisodeRecord r;
     const json& h = j.at("header");
@@ -316,6 +319,7 @@ EpisodeRecord record_from_json(const json& j) {
     r.seed = h.at("seed").get<std::uint64_t>();
     r.planner = h.at("planner").at("name").get<std::string>();
     r.planner_params = h.at("planner").at("params").get<std::map<std::string, std::string>>();
+    where = "header.world";
     const json& w = h.at("world");
     r.world.map = {read_vec(w.at("map").at(0), "map"), read_vec(w.at("map").at(1), "map")};
     for (const json& s : w.at("walls"))
@@ -326,9 +330,16 @@ EpisodeRecord record_from_json(const json& j) {
     r.world.robot_radius = w.at("robot_radius").get<double>();
     r.world.dt = w.at("dt").get<double>();
     r.world.substeps = int_of(w.at("substeps"), "substeps");
+    where = "header.initial";
     r.initial_robot = robot_from(h.at("initial").at("robot"));
     r.initial_obstacles = obstacles_from(h.at("initial").at("obstacles"));
-    for (const json& s : j.at("steps")) {
+    where = "steps";
+    const json& steps = j.at("steps");
+    VOMCTS_CHECK(steps.is_array(), "record: steps: expected a list");
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const json& s = steps[k];
+      const std::string step_at = "steps[" + std::to_string(k) + "]";
+      where = step_at;
       StepRecord st;
       st.step = int_of(s.at("step"), "step");
       st.time = s.at("time").get<double>();
@@ -340,12 +351,19 @@ EpisodeRecord record_from_json(const json& j) {
       // Absent in records of earlier versions: not known, rather than none.
       if (s.contains("removed")) st.removed = obstacles_from(s.at("removed"));
       else r.removals_known = false;
-      for (const json& c : s.at("contacts")) st.contacts.push_back(contact_from(c));
+      const json& contacts = s.at("contacts");
+      VOMCTS_CHECK(contacts.is_array(), "record: contacts: expected a list");
+      for (std::size_t i = 0; i < contacts.size(); ++i) {
+        where = step_at + ".contacts[" + std::to_string(i) + "]";
+        st.contacts.push_back(contact_from(contacts[i]));
+      }
+      where = step_at;
       st.planning_time = s.at("planning_time").get<double>();
       st.stats = stats_from(s.at("stats"));
       st.warnings = s.at("warnings").get<std::vector<std::string>>();
       r.steps.push_back(std::move(st));
     }
+    where = "summary";
     const json& m = j.at("summary");
     const auto outcome = outcome_from_string(m.at("outcome").get<std::string>());
     VOMCTS_CHECK(outcome, "record: summary.outcome: unknown value");
@@ -375,8 +393,41 @@ EpisodeRecord record_from_json(const json& j) {
     r.summary.metrics = m.contains("metrics") ? metrics_from_json(m.at("metrics")) : metrics_of_record(r);
     return r;
   } catch (const json::exception& e) {
-    throw Error(detail::concat("not an episode record: ", e.what()));
+    // "[json.exception.out_of_range.403] key 'substep' not found" -> "key 'substep' not found".
+    std::string what = e.what();
+    if (const std::size_t b = what.find("] "); what.rfind("[json.exception", 0) == 0 && b != std::string::npos)
+      what = what.substr(b + 2);
+    throw Error(detail::concat("not an episode record: ", where, ": ", what));
+  } catch (const Error& e) {
+    // "record: step: ..." -> "record: steps[3]: step: ...".
+    const std::string what = e.what();
+    if (what.rfind("record: ", 0) == 0 && where != "header" && what.rfind("record: " + where, 0) != 0)
+      throw Error("record: " + where + ": " + what.substr(8));
+    throw;
   }
+}
+
+void verify_record(const EpisodeRecord& r) {
+  const auto unique_ids = [](const std::vector<ObstacleState>& obstacles, const std::string& at) {
+    std::vector<int> ids;
+    for (const ObstacleState& o : obstacles) ids.push_back(o.id);
+    std::sort(ids.begin(), ids.end());
+    const auto dup = std::adjacent_find(ids.begin(), ids.end());
+    VOMCTS_CHECK(dup == ids.end(), "record: ", at, ".obstacles: id ", dup == ids.end() ? 0 : *dup,
+                 " appears twice (use --no-verify to read it anyway)");
+  };
+  unique_ids(r.initial_obstacles, "header.initial");
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    VOMCTS_CHECK(r.steps[k].step == static_cast<int>(k), "record: steps[", k, "].step is ", r.steps[k].step,
+                 ": steps must be numbered 0, 1, ... in order (use --no-verify to read it anyway)");
+    unique_ids(r.steps[k].obstacles, "steps[" + std::to_string(k) + "]");
+  }
+  // A record kept without its steps has only the summary's word for the hash.
+  if (static_cast<int>(r.steps.size()) != r.summary.steps) return;
+  const std::uint64_t h = episode_hash(r);
+  VOMCTS_CHECK(h == r.summary.hash, "record: summary.hash is ", hash_hex(r.summary.hash),
+               " but the states hash to ", hash_hex(h),
+               ": the record was changed or is damaged (use --no-verify to read it anyway)");
 }
 
 std::string record_text(const EpisodeRecord& record) {

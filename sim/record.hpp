@@ -158,4 +158,11 @@ void write_record(const EpisodeRecord& record, const std::string& path);
 std::string record_text(const EpisodeRecord& record);
 EpisodeRecord read_record(const std::string& path);
 
+/// Checks that a record read from a file is one the episode loop could have
+/// written: steps numbered 0, 1, ... in order, obstacle ids unique in every
+/// state, and (when the steps are kept) summary.hash equal to episode_hash().
+/// Throws vomcts::Error naming the first step or id that is wrong and both
+/// hashes. `vomcts replay` runs it unless --no-verify.
+void verify_record(const EpisodeRecord& record);
+
 }  // namespace vomcts

@@ -376,11 +376,25 @@ void read_kinematics(const YamlReader& r, const YAML::Node& rb, RobotSpec& ro) {
   }
 }
 
+/// `metrics:` the thresholds of metric_setting_table(), each optional.
+void read_metric_settings(const YamlReader& r, const YAML::Node& m, MetricSettings& out) {
+  r.require_map(m, "metrics");
+  for (const auto& kv : m) {
+    const std::string key = kv.first.Scalar();
+    if (!metric_setting_from_name(key))
+      r.fail(kv.first, "metrics." + key, "unknown key (expected one of: " + metric_setting_names() + ")");
+  }
+  for (const MetricSettingInfo& info : metric_setting_table())
+    out.*(info.field) = r.real(m, info.name, "metrics", out.*(info.field), info.min, info.max);
+  if (const std::string problem = metric_settings_problem(out); !problem.empty())
+    r.fail(m["intimate_space"].IsDefined() ? m["intimate_space"] : m, "metrics.intimate_space", problem);
+}
+
 Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::string& base) {
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "(file)", "empty scenario");
   r.check_keys(root, "", {"name", "description", "map", "walls", "robot", "obstacles", "episode",
-                          "reward", "planner", "expect"});
+                          "reward", "planner", "metrics", "expect"});
   s.name = r.text(root, "name", "", "");
   s.description = r.text(root, "description", "", "");
 
@@ -482,6 +496,7 @@ Scenario parse_root(const YamlReader& r, const YAML::Node& root, const std::stri
       }
     }
   }
+  if (const YAML::Node m = root["metrics"]; m.IsDefined()) read_metric_settings(r, m, s.metrics);
   if (const YAML::Node x = root["expect"]; x.IsDefined()) {
     read_expectations(r, x, s.episode.seed);  // validated here so `vomcts check` reports it
     s.expect = yaml_to_json(x);
@@ -784,6 +799,8 @@ nlohmann::json scenario_to_json(const Scenario& s, const std::vector<ObstacleSpe
             {"out_of_bounds", s.reward.out_of_bounds_reward},
             {"distance_scale", s.reward.distance_scale},
             {"goal_tolerance", s.reward.goal_tolerance}, {"gamma", s.reward.gamma}}}};
+  // Thresholds other than the defaults are part of what the scenario said.
+  if (!(s.metrics == MetricSettings{})) out["metrics"] = metric_settings_json(s.metrics);
   // The paper's model writes what it always wrote; the others add theirs.
   nlohmann::json& robot = out["robot"];
   const RobotLimits& k = r.limits;

@@ -17,6 +17,7 @@
 #include "core/kinematics.hpp"
 #include "core/reward.hpp"
 #include "sim/crowd/crowd_spec.hpp"
+#include "sim/metrics.hpp"
 
 namespace YAML {
 class Node;
@@ -149,6 +150,7 @@ struct Scenario {
   EpisodeSpec episode;
   RewardSpec reward;
   PlannerDefaults planner;
+  MetricSettings metrics;               ///< `metrics:` thresholds (docs/metrics.md); change no trajectory
   nlohmann::json expect;                ///< the raw `expect:` block, for `vomcts test` (null if none)
 
   /// The 4 border walls (bottom, right, top, left) followed by the interior ones.

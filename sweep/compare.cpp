@@ -77,6 +77,41 @@ std::vector<std::pair<std::string, std::string>> grid_pairs(const std::map<std::
   return out;
 }
 
+/// "k=v,k=v" -> {k: v}.
+std::map<std::string, std::string> grid_values(const std::string& point) {
+  std::map<std::string, std::string> out;
+  std::size_t begin = 0;
+  while (begin < point.size()) {
+    const std::size_t comma = std::min(point.find(',', begin), point.size());
+    const std::string kv = point.substr(begin, comma - begin);
+    const std::size_t eq = kv.find('=');
+    if (eq != std::string::npos) out[kv.substr(0, eq)] = kv.substr(eq + 1);
+    begin = comma + 1;
+  }
+  return out;
+}
+
+bool same_value(const std::string& a, const std::string& b) {
+  const auto x = parse_real(a), y = parse_real(b);
+  return x && y ? *x == *y : a == b;
+}
+
+/// Whether a pair of grid points passes every `--at k=v`; `keyed` is set
+/// when either side has a key asked for.
+bool selected(const std::string& bp, const std::string& ap, const std::vector<std::pair<std::string, std::string>>& at,
+              std::set<std::string>& keyed) {
+  const auto b = grid_values(bp), a = grid_values(ap);
+  for (const auto& [k, v] : at) {
+    for (const auto* side : {&b, &a}) {
+      const auto it = side->find(k);
+      if (it == side->end()) continue;
+      keyed.insert(k);
+      if (!same_value(it->second, v)) return false;
+    }
+  }
+  return true;
+}
+
 PairedMetric paired(MetricId id, const SeedMap& b, const SeedMap& a, const CompareOptions& o,
                     std::uint64_t stream) {
   PairedMetric pm;
@@ -118,11 +153,27 @@ std::vector<PairedGroup> compare_rows(const std::vector<json>& rows, const Compa
   if (metrics.empty())
     for (const MetricInfo& m : metric_table()) metrics.push_back(m.id);
 
+  std::vector<std::pair<std::string, std::string>> at;
+  for (const std::string& kv : o.at) {
+    const std::size_t eq = kv.find('=');
+    VOMCTS_CHECK(eq != std::string::npos && eq > 0 && eq + 1 < kv.size(), "--at: expected NAME=VALUE, got '",
+                 kv.substr(0, 64), "'");
+    at.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  std::set<std::string> keyed;   // --at keys some grid point has
+  std::set<std::string> points;  // what there is, for the error message
+  bool scenario_found = o.scenario.empty();
+
   std::vector<PairedGroup> out;
   for (const auto& [scenario, b_grid] : base) {
     const auto a_it = other.find(scenario);
     if (a_it == other.end()) continue;
+    if (!o.scenario.empty() && scenario != o.scenario) continue;
+    scenario_found = true;
     for (const auto& [bp, ap] : grid_pairs(b_grid, a_it->second)) {
+      for (const std::string& p : {bp, ap})
+        if (!p.empty()) points.insert(p);
+      if (!selected(bp, ap, at, keyed)) continue;
       const SeedMap& b = b_grid.at(bp);
       const SeedMap& a = a_it->second.at(ap);
       PairedGroup g;
@@ -149,8 +200,21 @@ std::vector<PairedGroup> compare_rows(const std::vector<json>& rows, const Compa
       out.push_back(std::move(g));
     }
   }
+  if (!scenario_found) {
+    std::string names;
+    for (const auto& [scenario, grid] : base)
+      if (other.count(scenario)) names += (names.empty() ? "" : ", ") + scenario;
+    throw Error(detail::concat("--scenario ", o.scenario, ": no such scenario with rows of both planners (there: ",
+                               names.empty() ? "none" : names, ")"));
+  }
+  std::string point_list;
+  for (const std::string& p : points) point_list += (point_list.empty() ? "" : " ") + p;
+  for (const auto& [k, v] : at)
+    VOMCTS_CHECK(keyed.count(k), "--at ", k, "=", v, ": neither planner's grid has '", k, "' (grid points: ",
+                 point_list.empty() ? "none" : point_list, ")");
   VOMCTS_CHECK(!out.empty(), "planners '", o.baseline, "' and '", o.against,
-               "' share no (scenario, grid point, seed) cell to pair");
+               "' share no (scenario, grid point, seed) cell to pair",
+               at.empty() && o.scenario.empty() ? std::string() : " among the cells --at / --scenario select (grid points: " + (point_list.empty() ? std::string("none") : point_list) + ")");
   return out;
 }
 

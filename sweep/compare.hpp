@@ -20,6 +20,12 @@ struct CompareOptions {
   std::vector<MetricId> metrics;  ///< empty: every metric
   int resamples = 10000;          ///< bootstrap resamples
   std::uint64_t seed = 1;         ///< bootstrap seed (each metric draws its own stream from it)
+  /// Only this scenario entry ("": every one).
+  std::string scenario;
+  /// Only grid points with these values ("m=100"; numbers compare by value,
+  /// so m=100 matches 100.0). A side whose grid lacks the key (a planner run
+  /// at one point) is not filtered by it; at least one side must have it.
+  std::vector<std::string> at;
 };
 
 /// One metric over the pairs where both episodes define it.
@@ -61,7 +67,8 @@ struct PairedGroup {
 /// equal values when both planners sweep the same grid, a planner with a
 /// single grid point is matched to each of the other's, and otherwise
 /// equal grid points only. Throws vomcts::Error when a label has no rows
-/// or nothing pairs.
+/// or nothing pairs, or when `scenario` / `at` select nothing (the message
+/// lists what there is).
 std::vector<PairedGroup> compare_rows(const std::vector<nlohmann::json>& rows, const CompareOptions& options);
 
 /// compare.csv: one line per (group, metric).

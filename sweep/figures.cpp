@@ -92,6 +92,17 @@ std::string file_component(const std::string& name) {
   return out + "_" + hash_hex(h.value()).substr(0, 8);
 }
 
+/// The four panels every set draws (the paper's), before its metric panels.
+constexpr const char* kFixedPanels[] = {"collision", "return", "success", "time"};
+
+/// "metric_spl": the panel of a metric ("metric_" keeps it apart from the fixed ones).
+std::string metric_panel(MetricId id) { return std::string("metric_") + metric_info(id).name; }
+
+std::string png_name(const std::string& set, const std::string& panel) { return set + "_" + panel + ".png"; }
+std::string data_name(const std::string& set, const std::string& label) {
+  return file_component(set + "_" + label + ".dat");
+}
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
@@ -140,6 +151,14 @@ void require_gnuplot() {
                        "does), or pass --no-figures for summary.csv only"
                      : "gnuplot runs but lacks the pngcairo terminal: install `gnuplot-nox` "
                        "(Debian/Ubuntu), or pass --no-figures for summary.csv only");
+}
+
+std::vector<std::string> figure_files(const FigureSet& set) {
+  std::vector<std::string> out = {set.name + ".gp"};
+  for (const char* p : kFixedPanels) out.push_back(png_name(set.name, p));
+  for (const MetricId id : set.metrics) out.push_back(png_name(set.name, metric_panel(id)));
+  for (const std::string& label : set.planners) out.push_back("data/" + data_name(set.name, label));
+  return out;
 }
 
 std::vector<FigureSet> figure_sets(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
@@ -202,7 +221,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
                     [](const GroupSummary* a, const GroupSummary* b) { return *a->x < *b->x; });
           for (const GroupSummary* g : swept) text += data_line(*g->x, *g, set.metrics);
         }
-        s.data = (sdir / "data" / file_component(set.name + "_" + s.label + ".dat")).string();
+        s.data = (sdir / "data" / data_name(set.name, s.label)).string();
         write_file_atomically(s.data, "# x success collision return_mean return_std plan_mean "
                                       "plan_std plan_median any_collision success_lo success_hi collision_lo collision_hi" +
                                       metric_header + "\n" + text);
@@ -233,17 +252,17 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
         std::string yrange;
       };
       std::vector<Panel> panels = {
-          {"collision", "collision rate, robot moving (95% Wilson band)", "3", "12:13", false,
+          {kFixedPanels[0], "collision rate, robot moving (95% Wilson band)", "3", "12:13", false,
            "[-0.02:1.02]"},
-          {"return", "discounted return (mean +- std)", "4", "($4-$5):($4+$5)", false, "[*:*]"},
-          {"success", "success rate (95% Wilson band)", "2", "10:11", false, "[-0.02:1.02]"},
-          {"time", "planning time per step, s (mean +- std)", "($6>0?$6:1/0)",
+          {kFixedPanels[1], "discounted return (mean +- std)", "4", "($4-$5):($4+$5)", false, "[*:*]"},
+          {kFixedPanels[2], "success rate (95% Wilson band)", "2", "10:11", false, "[-0.02:1.02]"},
+          {kFixedPanels[3], "planning time per step, s (mean +- std)", "($6>0?$6:1/0)",
            "($6-$7>$6/20?$6-$7:$6/20):($6+$7)", true, "[*:*]"}};
       for (std::size_t i = 0; i < set.metrics.size(); ++i) {
         const MetricInfo& m = metric_info(set.metrics[i]);
         const int c = metric_column(i);
         const bool rate = m.kind == MetricKind::binary;
-        panels.push_back({std::string("metric_") + m.name,  // "metric_": the fixed panels hold "success"
+        panels.push_back({metric_panel(set.metrics[i]),
                           std::string(m.name) + (std::string(m.unit) == "1" ? "" : std::string(", ") + m.unit) +
                               (rate ? " (95% Wilson band)" : " (mean, 95% t band)"),
                           std::to_string(c), std::to_string(c + 1) + ":" + std::to_string(c + 2), false,
@@ -251,7 +270,7 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
       }
       std::vector<std::pair<std::string, std::string>> renames;
       for (const Panel& p : panels) {
-        const std::string png = (sdir / (set.name + "_" + p.metric + ".png")).string();
+        const std::string png = (sdir / png_name(set.name, p.metric)).string();
         const std::string tmp = png + ".tmp";
         renames.emplace_back(tmp, png);
         gp += "\nset output " + quoted(tmp) + "\n";

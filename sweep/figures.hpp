@@ -23,6 +23,13 @@ void require_gnuplot();
 std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, const SweepInfo& info,
                                       const std::string& dir);
 
+/// The files draw_figures writes for one figure set in a scenario's folder,
+/// relative to it: <set>.gp, a PNG per panel, data/<set>_<label>.dat per
+/// planner. The spec loader checks that no two sets share one (they would
+/// overwrite each other's figures), so a report never fails or loses a
+/// figure over names the spec gave.
+std::vector<std::string> figure_files(const FigureSet& set);
+
 /// The figure sets to draw: the info's, or one set "all" with every planner.
 std::vector<FigureSet> figure_sets(const std::vector<GroupSummary>& groups, const SweepInfo& info);
 

@@ -31,7 +31,7 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
     row["plugin_hash"] = cell.plugin_hash;
   }
   row["grid"] = cell.grid;
-  row["params"] = cell.params.values();
+  row["params"] = cell.params->values();
   row["seed"] = cell.seed;
   row["outcome"] = to_string(s.outcome);
   row["steps"] = s.steps;
@@ -61,10 +61,35 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
   row["planning_ns"] = ns;
   row["warnings"] = s.warnings;
   row["metrics"] = metrics_json(s.metrics).at("values");
+  row["metric_settings"] = metric_settings_json(s.metrics.settings);
   row["hash"] = hash_hex(s.hash);
   row["version"] = record.version;
   if (!record_file.empty()) row["record"] = record_file;
   return row;
+}
+
+std::string unfinished_row_problem(const nlohmann::json& row) {
+  using T = nlohmann::json::value_t;
+  // Rows of every version have had these (metrics came later and are optional).
+  static const std::vector<std::pair<const char*, std::vector<T>>> kFields = {
+      {"seed", {T::number_unsigned}},
+      {"outcome", {T::string}},
+      {"steps", {T::number_unsigned, T::number_integer}},
+      {"discounted_return", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"undiscounted_return", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"collision", {T::null, T::object}},
+      {"path_length", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"planning_ns", {T::array}},
+      {"hash", {T::string}},
+  };
+  for (const auto& [name, types] : kFields) {
+    if (!row.contains(name)) return detail::concat("field '", name, "' missing");
+    if (std::find(types.begin(), types.end(), row.at(name).type()) == types.end())
+      return detail::concat("field '", name, "' has the wrong type (", row.at(name).type_name(), ")");
+  }
+  if (!outcome_from_string(row.at("outcome").get<std::string>()))
+    return "field 'outcome' is not an outcome: '" + row.at("outcome").get<std::string>().substr(0, 64) + "'";
+  return "";
 }
 
 EpisodeMetrics row_metrics(const nlohmann::json& row, const std::string& where) {

@@ -30,6 +30,11 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
 /// naming `where` on a malformed field.
 EpisodeMetrics row_metrics(const nlohmann::json& row, const std::string& where);
 
+/// Empty when `row` has every field a finished episode's row has had since
+/// the first version (so resume may count it done), else what is missing or
+/// of the wrong type, e.g. "field 'outcome' missing".
+std::string unfinished_row_problem(const nlohmann::json& row);
+
 /// A row's grid point as "k=v,k=v" (keys in order; "" for none).
 std::string row_grid_key(const nlohmann::json& row);
 

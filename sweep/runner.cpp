@@ -12,6 +12,8 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
+#include <unordered_map>
 #include <thread>
 
 #include "core/error.hpp"
@@ -131,16 +133,17 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
                ": cannot create the output folder: ", ec.message());
   if (sweep.keep_records) fs::create_directories(fs::path(options.out_dir) / "records");
 
-  const std::vector<Cell> cells =
+  const std::vector<const Cell*> cells =
       shard_cells(sweep.cells, options.shard_index, options.shard_count);
   RowAppender out((fs::path(options.out_dir) / kEpisodesFile).string());
 
   SweepStats stats;
   stats.cells = static_cast<int>(cells.size());
   stats.torn_tail_redone = out.existing().torn_tail;
-  std::map<std::string, const Cell*> by_key;
-  for (const Cell& c : cells) by_key[c.key] = &c;
-  std::map<std::string, std::string> all_keys;  // every cell of the spec, for stale rows
+  // Every cell of the spec, for stale rows: views into the cells (10^6 cells
+  // must not cost a second copy of their keys).
+  std::unordered_map<std::string_view, std::string_view> all_keys;
+  all_keys.reserve(sweep.cells.size());
   for (const Cell& c : sweep.cells) all_keys[c.key] = c.config;
   std::set<std::string> done;
   const RowsFile& existing = out.existing();
@@ -157,6 +160,10 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
                  ": cell ", key, " was run with other settings (config ", config,
                  ", the spec now gives ", it->second,
                  "): use another --out folder, or remove that folder's episodes.jsonl");
+    const std::string unfinished = unfinished_row_problem(row);
+    VOMCTS_CHECK(unfinished.empty(), options.out_dir, "/", kEpisodesFile, ":", existing.lines[i], ": cell ", key,
+                 " has the right key and config but is not a finished episode's row (", unfinished,
+                 "): remove that line to rerun the cell");
     VOMCTS_CHECK(done.insert(key).second, options.out_dir, "/", kEpisodesFile, ":",
                  existing.lines[i], ": cell ", key, " appears twice");
   }
@@ -167,9 +174,9 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
   // Seed-major order keeps the mix of planners (and the ETA) steady; results
   // do not depend on it.
   std::vector<const Cell*> pending;
-  for (const Cell& c : cells) {
-    if (done.count(c.key)) ++stats.already_done;
-    else pending.push_back(&c);
+  for (const Cell* c : cells) {
+    if (done.count(c->key)) ++stats.already_done;
+    else pending.push_back(c);
   }
   std::stable_sort(pending.begin(), pending.end(),
                    [](const Cell* a, const Cell* b) { return a->seed_index < b->seed_index; });
@@ -189,10 +196,10 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
       if (i >= pending.size()) return;
       const Cell& cell = *pending[i];
       try {
-        auto planner = make_planner(cell.planner_name, cell.params);
+        auto planner = make_planner(cell.planner_name, *cell.params);
         RunOptions ro;
         ro.planner_name = cell.planner_name;
-        ro.planner_params = cell.params;
+        ro.planner_params = *cell.params;
         ro.seed = cell.seed;
         ro.max_steps = cell.max_steps;
         ro.keep_steps = true;  // per-step planning times go into the row

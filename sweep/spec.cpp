@@ -15,6 +15,7 @@
 #include "sim/record.hpp"
 #include "core/limits.hpp"
 #include "sim/yaml_reader.hpp"
+#include "sweep/figures.hpp"
 
 namespace vomcts {
 
@@ -279,6 +280,16 @@ void hash_playback(Fnv1a64& h, const Scenario& s) {
   }
 }
 
+/// Why `path`, which is not a regular file, cannot be read: " not found",
+/// " is a directory, not a file", " is not a regular file".
+std::string not_a_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) return " is a directory, not a file";
+  if (fs::exists(st)) return " is not a regular file";
+  return " not found";
+}
+
 /// One scenario entry's scenario for one seed (playback) or for all seeds.
 struct Variant {
   std::shared_ptr<const Scenario> scenario;
@@ -361,7 +372,8 @@ class SpecLoader {
     // (A YAML::Node is a handle: assigning to one rewrites the node it refers to.)
     const YAML::Node at_file = n.IsMap() ? r_.required(n, "file", field) : n;
     e.file = resolve(base_, r_.text(at_file, n.IsMap() ? field + ".file" : field));
-    if (!fs::is_regular_file(e.file)) r_.fail(at_file, field, "scenario file " + e.file + " not found");
+    if (!fs::is_regular_file(e.file))
+      r_.fail(at_file, field, "scenario file " + e.file + not_a_file(e.file));
     e.name = r_.text(m, "name", field, fs::path(e.file).stem().string());
     if (!is_plain_name(e.name))
       r_.fail(m["name"].IsDefined() ? m["name"] : n, field + ".name",
@@ -442,7 +454,7 @@ class SpecLoader {
       if (!fs::is_regular_file(file)) {
         if (!e.skip_missing)
           r_.fail(e.node["playback"], e.field + ".playback",
-                  detail::concat("obstacle file ", file, " (seed ", s, ") not found"));
+                  detail::concat("obstacle file ", file, " (seed ", s, ")", not_a_file(file)));
         missing.push_back(s);
         continue;
       }
@@ -465,11 +477,13 @@ class SpecLoader {
     if (static_cast<double>(cells.size()) + count > static_cast<double>(kMaxCells))
       r_.fail(p.node, p.field,
               detail::concat("the sweep would have more than ", kMaxCells, " cells (this entry: ",
-                             count, " = seeds x grid points); split it into several specs"));
+                             count < 1e18 ? std::to_string(static_cast<long long>(count)) : detail::concat(count),
+                             " = seeds x grid points); split it into several specs"));
     cells.reserve(cells.size() + static_cast<std::size_t>(count));
     for (const auto& point : grid_points(p)) {
-      Params params = p.params;
-      for (const auto& [k, v] : point) params.set(k, v);
+      auto shared = std::make_shared<Params>(p.params);
+      for (const auto& [k, v] : point) shared->set(k, v);
+      const std::shared_ptr<const Params> params = std::move(shared);
       const std::string prefix = e.name + "/" + p.label.label + "/" + grid_text(p, point) + "/";
       for (std::size_t i = 0; i < p.seeds.size(); ++i) {
         const auto it = variants.find(p.seeds[i]);
@@ -492,7 +506,7 @@ class SpecLoader {
         Fnv1a64 h;
         h.add_u64(it->second.content_hash);
         h.add_u64(hash_name(c.planner_name));
-        for (const auto& [k, v] : params.values()) {
+        for (const auto& [k, v] : params->values()) {
           h.add_u64(hash_name(k));
           h.add_u64(hash_name(v));
         }
@@ -579,6 +593,14 @@ class SpecLoader {
         if (const YAML::Node mn = f[i]["metric"]; mn.IsDefined()) set.metrics = read_metrics(mn, field + ".metric");
         for (const FigureSet& other : rep.figures)
           if (other.name == set.name) r_.fail(f[i]["name"], field + ".name", "used twice");
+        // Names chosen here become file names: two sets must not write one file.
+        for (std::size_t j = 0; j < rep.figures.size(); ++j)
+          for (const std::string& mine : figure_files(set))
+            for (const std::string& theirs : figure_files(rep.figures[j]))
+              if (mine == theirs)
+                r_.fail(f[i]["name"], field + ".name",
+                        detail::concat("'", set.name, "' would write ", mine, ", as report.figures[", j, "] ('",
+                                       rep.figures[j].name, "') does: rename one"));
         rep.figures.push_back(std::move(set));
       }
     }
@@ -603,13 +625,14 @@ Sweep load_sweep(const std::string& path) {
   return parse_sweep(read_text_file(path, limits::kSweepSpecBytes), path, base.empty() ? "." : base);
 }
 
-std::vector<Cell> shard_cells(const std::vector<Cell>& cells, int index, int count) {
+std::vector<const Cell*> shard_cells(const std::vector<Cell>& cells, int index, int count) {
   VOMCTS_CHECK(count >= 1 && index >= 1 && index <= count, "shard ", index, "/", count,
                ": expected 1 <= i <= N");
-  std::vector<Cell> out;
+  std::vector<const Cell*> out;
+  out.reserve(cells.size() / static_cast<std::size_t>(count) + 1);
   for (std::size_t j = static_cast<std::size_t>(index - 1); j < cells.size();
        j += static_cast<std::size_t>(count))
-    out.push_back(cells[j]);
+    out.push_back(&cells[j]);
   return out;
 }
 
@@ -627,7 +650,7 @@ std::string rerun_command(const Cell& c) {
   if (!c.plugin_file.empty()) cmd += " --plugin " + c.plugin_file;
   cmd += " --planner " + c.planner_name;
   const Params defaults = default_params(c.planner_name);
-  for (const auto& [k, v] : c.params.values())
+  for (const auto& [k, v] : c.params->values())
     if (defaults.values().at(k) != v) cmd += " --set " + k + "=" + v;
   cmd += " --seed " + std::to_string(c.seed);
   if (c.max_steps > 0) cmd += " --max-steps " + std::to_string(c.max_steps);

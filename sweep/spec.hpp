@@ -22,7 +22,9 @@ struct Cell {
   std::string scenario;      ///< the scenario entry's name
   std::string planner;       ///< the planner entry's label (tables, figures)
   std::string planner_name;  ///< registry name
-  Params params;             ///< every parameter, defaults filled in
+  /// Every parameter, defaults filled in; shared by the cells of one grid
+  /// point (a Params copy holds the planner's declarations: ~5 KB).
+  std::shared_ptr<const Params> params;
   std::map<std::string, std::string> grid;  ///< the values the grid chose for this cell
   std::uint64_t seed = 0;    ///< episode seed (= the listed seed)
   int seed_index = 0;        ///< position in its seed list (for scheduling only)
@@ -79,8 +81,9 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& name_for_erro
                   const std::string& base_dir);
 
 /// The cells of shard `index` (1-based) of `count`: every count-th cell in
-/// spec order, starting at index - 1. Deterministic for a given spec.
-std::vector<Cell> shard_cells(const std::vector<Cell>& cells, int index, int count);
+/// spec order, starting at index - 1. Deterministic for a given spec. The
+/// pointers are into `cells` (no copies: a sweep may have 10^6 cells).
+std::vector<const Cell*> shard_cells(const std::vector<Cell>& cells, int index, int count);
 
 /// "i/N" -> (i, N), 1 <= i <= N; throws vomcts::Error otherwise.
 std::pair<int, int> parse_shard(const std::string& text);

@@ -75,6 +75,9 @@ void add_compare_command(CLI::App& app, Action& chosen) {
   cmd->add_option("--bootstrap-seed", args->options.seed, "seed of the bootstrap's resampling")
       ->check(decimal_in(0, kMaxSeed))
       ->capture_default_str();
+  cmd->add_option("--at", args->options.at,
+                  "only grid points with this value, NAME=VALUE, e.g. m=100 (repeatable)");
+  cmd->add_option("--scenario", args->options.scenario, "only this scenario entry of the sweep");
   cmd->add_option("--out", args->out, "CSV output (default: DIR/compare.csv)");
   cmd->callback([&chosen, args] {
     chosen = [args] {
@@ -82,7 +85,16 @@ void add_compare_command(CLI::App& app, Action& chosen) {
       if (!args->metrics.empty()) args->options.metrics = parse_metric_list(args->metrics, "--metric");
       const std::string csv = args->out.empty() ? (fs::path(args->dir) / "compare.csv").string() : args->out;
       const auto rows = read_rows_for_report(args->dir);
-      const std::vector<PairedGroup> groups = compare_rows(rows, args->options);
+      const std::vector<PairedGroup> groups = [&] {
+        try {
+          return compare_rows(rows, args->options);
+        } catch (const Error& e) {
+          const std::string what = e.what();
+          // Row errors ("row 3 (key): ...") name the file they are in.
+          if (what.rfind("row ", 0) == 0) throw Error((fs::path(args->dir) / kEpisodesFile).string() + ": " + what);
+          throw;
+        }
+      }();
       check_output_file("--out", csv);  // before anything is written
       for (const char* input : {kEpisodesFile, kSweepInfoFile, "summary.csv"})
         VOMCTS_CHECK(!same_file_path(csv, (fs::path(args->dir) / input).string()), "--out ", csv,

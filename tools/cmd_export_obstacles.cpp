@@ -20,6 +20,7 @@ void add_export_obstacles_command(CLI::App& app, Action& chosen) {
   struct Args {
     std::string record;
     std::string csv;
+    bool no_verify = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("record", args->record, "Episode record (JSON, from `vomcts run --out`)")
@@ -29,6 +30,8 @@ void add_export_obstacles_command(CLI::App& app, Action& chosen) {
       ->required()
       ->check(non_empty_path())
       ->type_name("OUT.csv");
+  cmd->add_flag("--no-verify", args->no_verify,
+                "skip the checks of the record's hash, step order and unique obstacle ids");
   cmd->callback([&chosen, args] {
     chosen = [args] {
       // The output is checked before the record is read: a bad one costs nothing.
@@ -36,6 +39,7 @@ void add_export_obstacles_command(CLI::App& app, Action& chosen) {
       const EpisodeRecord record = read_record(args->record);
       PlaybackExport out;
       try {
+        if (!args->no_verify) verify_record(record);  // a replay must give back this record's hash
         out = export_playback(record);
       } catch (const Error& e) {
         throw Error(detail::concat(args->record, ": ", e.what()));

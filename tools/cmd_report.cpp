@@ -3,10 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 #include "sim/atomic_file.hpp"
 #include "sweep/figures.hpp"
+#include "sweep/results.hpp"
 #include "sweep/summary.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"
@@ -48,7 +51,11 @@ void print_metric_table(const std::vector<GroupSummary>& groups, const SweepInfo
   for (const GroupSummary& g : groups) {
     std::string line = "| " + g.scenario + " | " + g.planner + " | " + x_cell(g) + " | " +
                        std::to_string(g.episodes) + " |";
-    for (const MetricId id : metrics) line += " " + metric_cell(g.metric(id)) + " |";
+    for (const MetricId id : metrics) {
+      line += ' ';  // appended piecewise: gcc 12 warns (-Wrestrict, falsely) on " " + string&&
+      line += metric_cell(g.metric(id));
+      line += " |";
+    }
     std::printf("%s\n", line.c_str());
   }
 }
@@ -56,16 +63,37 @@ void print_metric_table(const std::vector<GroupSummary>& groups, const SweepInfo
 /// A compact Markdown table of the summary, for terminals and docs.
 void print_table(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
   const std::string x = info.report.x.empty() ? "params" : info.report.x;
-  std::printf("| scenario | planner | %s | n | success | collision (moving) | any collision | return mean +- std | plan median s | plan mean s |\n",
+  std::printf("| scenario | planner | %s | n | success | collision (moving) | any collision | invalid action | return mean +- std | plan median s | plan mean s |\n",
               x.c_str());
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const GroupSummary& g : groups) {
-    std::printf("| %s | %s | %s | %d | %.2f | %.2f | %.2f | %.2f +- %.2f | %.4g | %.4g |\n",
+    const MetricSummary& invalid = g.metric(MetricId::invalid_action);
+    char invalid_cell[32] = "-";  // rows written before the outcome existed
+    if (invalid.n > 0) std::snprintf(invalid_cell, sizeof invalid_cell, "%.2f", invalid.mean);
+    std::printf("| %s | %s | %s | %d | %.2f | %.2f | %.2f | %s | %.2f +- %.2f | %.4g | %.4g |\n",
                 g.scenario.c_str(), g.planner.c_str(), x_cell(g).c_str(), g.episodes, g.rate(g.successes),
-                g.rate(g.collisions_moving), g.rate(g.collisions_any), g.discounted_return.mean,
+                g.rate(g.collisions_moving), g.rate(g.collisions_any), invalid_cell, g.discounted_return.mean,
                 std::isfinite(g.discounted_return.std) ? g.discounted_return.std : 0.0,
                 g.plan_time_median, g.plan_time_mean);
   }
+}
+/// "metric thresholds: near_miss 0.2 m, ... (N episodes)" for each distinct
+/// set of thresholds the rows were computed with (docs/metrics.md).
+void print_metric_settings(const std::vector<nlohmann::json>& rows) {
+  std::map<std::string, int> seen;
+  for (const nlohmann::json& row : rows) {
+    std::string text = "not recorded (rows written before thresholds were kept)";
+    if (row.contains("metric_settings") && row["metric_settings"].is_object()) {
+      text.clear();
+      for (const MetricSettingInfo& info : metric_setting_table()) {
+        const nlohmann::json& v = row["metric_settings"].value(info.name, nlohmann::json());
+        text += (text.empty() ? "" : ", ") + std::string(info.name) + " " +
+                (v.is_number() ? format_real(v.get<double>()) : std::string("?")) + " " + info.unit;
+      }
+    }
+    ++seen[text];
+  }
+  for (const auto& [text, n] : seen) std::printf("metric thresholds: %s (%d episodes)\n", text.c_str(), n);
 }
 }  // namespace
 
@@ -89,7 +117,14 @@ void add_report_command(CLI::App& app, Action& chosen) {
       if (!no_figures) require_gnuplot();  // before writing anything
       const SweepInfo info = read_sweep_info(dir);
       const auto rows = read_rows_for_report(dir);
-      const auto groups = summarize_rows(rows, info);
+      // Row errors ("row 3 (key): ...") name the file they are in.
+      const auto groups = [&] {
+        try {
+          return summarize_rows(rows, info);
+        } catch (const Error& e) {
+          throw Error((fs::path(dir) / kEpisodesFile).string() + ": " + e.what());
+        }
+      }();
       const std::string csv = (fs::path(dir) / "summary.csv").string();
       const std::string fig_dir = figures.empty() ? (fs::path(dir) / "figures").string() : figures;
       // Both outputs are checked before either is written.
@@ -111,6 +146,7 @@ void add_report_command(CLI::App& app, Action& chosen) {
       write_file_atomically(csv, summary_csv(groups, info));
       if (chosen_metrics.empty()) print_table(groups, info);
       else print_metric_table(groups, info, chosen_metrics);
+      print_metric_settings(rows);
       std::cout << "\n" << rows.size() << " episodes in " << groups.size() << " groups -> " << csv << "\n";
       if (!no_figures) std::cout << pngs.size() << " figures -> " << fig_dir << "\n";
       return 0;

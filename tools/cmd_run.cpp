@@ -18,6 +18,7 @@ struct RunArgs {
   std::string planner;
   std::vector<std::string> sets;
   std::vector<std::string> plugins;
+  std::vector<std::string> metric_settings;
   std::uint64_t seed = 0;
   bool seed_given = false;
   std::string out;
@@ -33,6 +34,8 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->add_option("--planner", args.planner, "planner name (see `vomcts planners`)");
   cmd->add_option("--set", args.sets, "planner parameter, name=value (repeatable)");
   add_plugin_option(*cmd, args.plugins);
+  cmd->add_option("--metric", args.metric_settings,
+                  "metric threshold, name=value, over the scenario's `metrics:` (repeatable; docs/metrics.md)");
   cmd->add_option("--seed", args.seed, "episode seed (default: the scenario's)")
       ->transform(decimal_in(0, kMaxSeed))
       ->each([](const std::string&) { args.seed_given = true; });
@@ -43,7 +46,8 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->callback([&chosen] {
     chosen = [] {
       load_plugins(args.plugins);
-      const Scenario scenario = load_checked_scenario(args.scenario);
+      Scenario scenario = load_checked_scenario(args.scenario);
+      for (const std::string& a : args.metric_settings) apply_metric_assignment(scenario.metrics, a, "--metric");
       // Every output path is checked before the episode runs: a bad one
       // costs no episode and leaves no file.
       check_outputs(scenario_inputs(args.scenario, scenario),

@@ -11,7 +11,9 @@
 #   tests/hostile/run.sh build/tools/vomcts
 #
 # Kinds (folder): scenario/ and expect/ (check, run, render, test),
-# spec/ (sweep --dry-run). Output-safety cases are the functions at the end.
+# spec/ (sweep --dry-run), record/ (replay, export-obstacles: each NAME.json
+# has NAME.expect, one "COMMAND: TEXT" line per command that must refuse it).
+# Output-safety cases are at the end.
 set -u
 VOMCTS=$(realpath "$1")
 SRC=$(cd "$(dirname "$0")" && pwd)
@@ -109,6 +111,19 @@ for f in "$HERE"/spec/*.yaml; do
   expect_error "$name" "$(fragment_of "$f")" "$(yaml_at "$f")" sweep "$f" --out out --dry-run
 done
 
+for f in "$HERE"/record/*.json; do
+  [ -e "$f" ] || continue
+  name=record/$(basename "$f")
+  at="$(printf '%s' "$f" | sed 's/[.[\*^$()+?{|]/\\&/g'): "
+  while IFS= read -r line; do
+    case "$line" in
+      "replay: "*) expect_error "$name" "${line#replay: }" "$at" replay "$f" --gif out.gif ;;
+      "export-obstacles: "*) expect_error "$name" "${line#export-obstacles: }" "$at" export-obstacles "$f" --csv out.csv ;;
+      *) fail "$name: bad line in $(basename "${f%.json}").expect: $line" ;;
+    esac
+  done <"${f%.json}.expect"
+done
+
 # ---- Output safety: outputs that are inputs, empty paths, failures ----------
 S="$HERE/../../scenarios/regression/head_on.yaml"
 cp "$S" "$W/s.yaml" && chmod 0600 "$W/s.yaml"
@@ -134,6 +149,21 @@ expect_error "--update read-only" "not writable" "" test ro.yaml --update
 ln "$W/s.yaml" "$W/s_hard.yaml"
 expect_error "--update hard link" "hard links" "" test s_hard.yaml --update
 expect_error "--out hard link" "hard links" "" run s.yaml --planner stop --out pair_a
+# Sweep folders: row errors name the file and the row; nothing is written.
+mkdir -p "$W/badrun"
+printf '{"key":"s/p/-/1","scenario":"s","planner":"p","outcome":"bogus","steps":1}\n' >"$W/badrun/episodes.jsonl"
+expect_error "report bad row" "badrun/episodes.jsonl: row 1 (s/p/-/1): unknown outcome 'bogus'" "" \
+  report --no-figures badrun
+expect_error "compare bad row" "badrun/episodes.jsonl: row 1 (s/p/-/1): expected" "" \
+  compare badrun --baseline p --against q
+# export-obstacles: the one output guard (the record is an input; empty, hard-linked, folder, missing folder).
+for out in r.json ./r.json; do
+  expect_error "export-obstacles --csv input" "is the input" "--csv " export-obstacles r.json --csv "$out"
+done
+expect_error "export-obstacles empty --csv" "empty path" "" export-obstacles r.json --csv ""
+expect_error "export-obstacles --csv hard link" "hard links" "" export-obstacles r.json --csv pair_a
+expect_error "export-obstacles --csv folder" "is a directory" "" export-obstacles r.json --csv fr
+expect_error "export-obstacles --csv missing folder" "no/such" "" export-obstacles r.json --csv no/such/o.csv
 
 echo "hostile: $runs runs, $failures failures"
 [ "$failures" -eq 0 ]

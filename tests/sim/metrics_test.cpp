@@ -11,7 +11,9 @@
 
 #include "planners/registry.hpp"
 #include "sim/episode.hpp"
+#include "core/error.hpp"
 #include "sim/record.hpp"
+#include "sim/scenario.hpp"
 
 namespace vomcts {
 namespace {
@@ -116,9 +118,9 @@ TEST(Metrics, SquareTurnsTwoPiOverItsLength) {
   EXPECT_NEAR(value(m, MetricId::path_irregularity), 2.0 * kPi / 4.0, 1e-12);
 }
 
-TEST(Metrics, NearMissPersonalSpaceAndStalling) {
-  // The robot stays at the origin; one obstacle (r 0.2) comes closer each step:
-  // surface gaps 2.0, 1.0, 0.3, 0.1 m.
+/// The robot stays at the origin; one obstacle (r 0.2) comes closer each step:
+/// surface gaps 2.0, 1.0, 0.3, 0.1 m.
+EpisodeRecord approaching_obstacle() {
   EpisodeRecord r = trajectory({0, 0}, 0.0, {{0, 0}, {0, 0}, {0, 0}, {0, 0}}, {5, 5}, Outcome::timeout);
   const double gaps[] = {2.0, 1.0, 0.3, 0.1};
   for (int k = 0; k < 4; ++k) {
@@ -128,6 +130,11 @@ TEST(Metrics, NearMissPersonalSpaceAndStalling) {
     o.position = {0.5 + gaps[k], 0.0};
     r.steps[static_cast<std::size_t>(k)].obstacles.push_back(o);
   }
+  return r;
+}
+
+TEST(Metrics, NearMissPersonalSpaceAndStalling) {
+  const EpisodeRecord r = approaching_obstacle();
   const EpisodeMetrics m = metrics_of_record(r);
   EXPECT_NEAR(value(m, MetricId::clearance_min), 0.1, 1e-12);
   EXPECT_NEAR(value(m, MetricId::clearance_mean), (2.0 + 1.0 + 0.3 + 0.1) / 4, 1e-12);
@@ -181,6 +188,76 @@ TEST(Metrics, CollisionKindsAndFault) {
 }
 
 const std::string kSource = VOMCTS_SOURCE_DIR;
+
+TEST(MetricSettings, ThresholdsMoveTheCountsNotTheEpisode) {
+  // The same trajectory with wider bands: gaps 2.0, 1.0, 0.3, 0.1 m.
+  const EpisodeRecord r = approaching_obstacle();
+  MetricSettings wide;
+  apply_metric_assignment(wide, "near_miss=0.5", "--metric");
+  apply_metric_assignment(wide, "personal_space=2.5", "--metric");
+  apply_metric_assignment(wide, "intimate_space=1.5", "--metric");
+  apply_metric_assignment(wide, "stall_speed=0", "--metric");
+  const EpisodeMetrics m = metrics_of_record(r, wide);
+  EXPECT_EQ(value(m, MetricId::near_misses), 2.0);
+  EXPECT_EQ(value(m, MetricId::intimate_space_fraction), 0.75);
+  EXPECT_EQ(value(m, MetricId::personal_space_fraction), 1.0);
+  EXPECT_EQ(value(m, MetricId::stalled_time), 0.0);
+  EXPECT_EQ(metric_settings_from_json(metrics_json(m).at("settings")), wide);
+
+  auto error_of = [](const std::string& assignment) {
+    MetricSettings s;
+    try {
+      apply_metric_assignment(s, assignment, "--metric");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("near_mis=0.3").find("unknown metric setting 'near_mis'"), std::string::npos);
+  EXPECT_NE(error_of("near_miss=-1").find("expected a number in [0, 100] m"), std::string::npos);
+  EXPECT_NE(error_of("near_miss=nan").find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of("intimate_space=2").find("exceeds personal_space (1.2 m)"), std::string::npos)
+      << error_of("intimate_space=2");
+  EXPECT_NE(error_of("near_miss").find("expected NAME=VALUE"), std::string::npos);
+}
+
+TEST(MetricSettings, ScenarioBlockIsStrictAndKeepsTheHash) {
+  const std::string base = "robot: {start: [1, 1], goal: [9, 9]}\n"
+                           "obstacles: [{position: [5, 5.4], radius: 0.3, behaviour: static}]\n";
+  const Scenario plain = parse_scenario(base, "plain.yaml");
+  EXPECT_EQ(plain.metrics, MetricSettings{});
+  const Scenario set = parse_scenario(base + "metrics: {near_miss: 2, personal_space: 3}\n", "set.yaml");
+  EXPECT_EQ(set.metrics.near_miss, 2.0);
+  EXPECT_EQ(set.metrics.personal_space, 3.0);
+  EXPECT_EQ(set.metrics.intimate_space, MetricSettings{}.intimate_space);
+  auto error_of = [&](const std::string& block) {
+    try {
+      parse_scenario(base + block, "bad.yaml");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("metrics: {near_mis: 1}\n").find("bad.yaml:3:11: metrics.near_mis: unknown key"),
+            std::string::npos) << error_of("metrics: {near_mis: 1}\n");
+  EXPECT_NE(error_of("metrics: {stall_speed: -1}\n").find("bad.yaml:3:24: metrics.stall_speed"), std::string::npos)
+      << error_of("metrics: {stall_speed: -1}\n");
+  EXPECT_NE(error_of("metrics: {intimate_space: 2}\n").find("exceeds personal_space"), std::string::npos);
+  EXPECT_NE(error_of("metrics: [1]\n").find("bad.yaml:3:10: metrics: expected a mapping"), std::string::npos)
+      << error_of("metrics: [1]\n");
+
+  // Thresholds change metric values only: same trajectory, same hash.
+  auto planner = make_planner("straight", default_params("straight"));
+  RunOptions o;
+  o.seed = 1;
+  const EpisodeRecord a = run_episode(plain, *planner, o);
+  const EpisodeRecord b = run_episode(set, *planner, o);
+  EXPECT_EQ(a.summary.hash, b.summary.hash);
+  EXPECT_EQ(b.summary.metrics.settings, set.metrics);
+  EXPECT_LT(value(a.summary.metrics, MetricId::near_misses), value(b.summary.metrics, MetricId::near_misses));
+  EXPECT_FALSE(a.scenario.contains("metrics"));  // defaults: the record's scenario as before
+  EXPECT_EQ(b.scenario.at("metrics").at("near_miss"), 2.0);
+}
 
 TEST(Metrics, EpisodeLoopAndRecordAgreeAndRoundTrip) {
   // The loop folds steps as it runs; a saved record's steps give the same numbers.

@@ -194,7 +194,8 @@ TEST(Compare, IdenticalPlannersGiveZeroAndPOne) {
   EXPECT_EQ(csv_cell(csv, 2, "difference"), "0");
 }
 
-TEST(Compare, GridPointsPairByValueOrAgainstASingleOne) {
+/// Seeds 0-2: "tree" and "mcts" at simulations 10 and 100, "vo" at one point.
+std::vector<json> two_grid_rows() {
   std::vector<json> rows;
   for (std::uint64_t s = 0; s < 3; ++s) {
     for (const char* m : {"10", "100"}) {
@@ -203,6 +204,11 @@ TEST(Compare, GridPointsPairByValueOrAgainstASingleOne) {
     }
     rows.push_back(row("vo", s, "collision", {{"success", 0.0}}));
   }
+  return rows;
+}
+
+TEST(Compare, GridPointsPairByValueOrAgainstASingleOne) {
+  const std::vector<json> rows = two_grid_rows();
   CompareOptions o;
   o.baseline = "mcts";
   o.against = "tree";
@@ -218,6 +224,44 @@ TEST(Compare, GridPointsPairByValueOrAgainstASingleOne) {
   EXPECT_EQ(groups[1].pairs, 3);
   o.baseline = "nobody";
   EXPECT_THROW(compare_rows(rows, o), Error);
+}
+
+TEST(Compare, AtAndScenarioSelectOneGridPoint) {
+  const std::vector<json> rows = two_grid_rows();
+  CompareOptions o;
+  o.baseline = "mcts";
+  o.against = "tree";
+  o.at = {"simulations=100.0"};  // by value, not text
+  auto groups = compare_rows(rows, o);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].against_params, "simulations=100");
+  EXPECT_EQ(groups[0].pairs, 3);
+  o.baseline = "vo";  // one grid point: not filtered, matched to the selected one
+  groups = compare_rows(rows, o);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].baseline_params, "");
+  EXPECT_EQ(groups[0].against_params, "simulations=100");
+  const auto message = [&](CompareOptions bad) {
+    try {
+      compare_rows(rows, bad);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CompareOptions bad = o;
+  bad.at = {"simulations=50"};
+  EXPECT_NE(message(bad).find("grid points: simulations=10 simulations=100"), std::string::npos) << message(bad);
+  bad.at = {"depth=3"};
+  EXPECT_NE(message(bad).find("neither planner's grid has 'depth'"), std::string::npos) << message(bad);
+  bad.at = {"simulations"};
+  EXPECT_NE(message(bad).find("expected NAME=VALUE"), std::string::npos) << message(bad);
+  bad = o;
+  bad.at.clear();
+  bad.scenario = "nowhere";
+  EXPECT_NE(message(bad).find("--scenario nowhere: no such scenario"), std::string::npos) << message(bad);
+  bad.scenario = "s";
+  EXPECT_EQ(compare_rows(rows, bad).size(), 2u);
 }
 
 std::string old_sweep() { return std::string(VOMCTS_SOURCE_DIR) + "/tests/data/v0/sweep"; }

@@ -224,6 +224,33 @@ TEST(SweepRunner, RefusesToResumeACellRunWithOtherSettings) {
   EXPECT_EQ(read_rows(dir / "out/episodes.jsonl").rows.size(), 12u);  // untouched
 }
 
+TEST(SweepRunner, RefusesToCountAnUnfinishedRowDone) {
+  // The right key and config, but not a finished episode's row (a hand-made
+  // line, or one an editor cut): resume must not skip its cell silently.
+  ScratchDir dir("unfinished");
+  run(test::tiny_spec(), dir / "out", 2);
+  RowsFile rows = read_rows(dir / "out/episodes.jsonl");
+  ASSERT_FALSE(rows.rows.empty());
+  for (const char* field : {"hash", "outcome", "planning_ns"}) {
+    std::string text;
+    for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+      nlohmann::json r = rows.rows[i];
+      if (i == 3) r.erase(field);
+      text += r.dump() + "\n";
+    }
+    test::write_text(dir / "out/episodes.jsonl", text);
+    try {
+      run(test::tiny_spec(), dir / "out", 2);
+      FAIL() << "expected an error for a row without " << field;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("episodes.jsonl:4: cell "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(std::string("field '") + field + "' missing"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(read_text_file(dir / "out/episodes.jsonl"), text);  // untouched
+  }
+}
+
 TEST(SweepRunner, OneWriterPerFolder) {
   ScratchDir dir("lock");
   RowAppender first(dir / "episodes.jsonl");

@@ -25,7 +25,7 @@ TEST(SweepSpec, ExpandsScenariosPlannersGridsAndSeedsInSpecOrder) {
   EXPECT_EQ(s.cells[3].key, "paper/mcts_vo_tree/simulations=10/3");
   EXPECT_EQ(s.cells[6].key, "paper/mcts/simulations=5/3");
   EXPECT_EQ(s.cells[11].key, "paper/mcts/simulations=10/2");
-  EXPECT_EQ(s.cells[3].params.integer("simulations"), 10);
+  EXPECT_EQ(s.cells[3].params->integer("simulations"), 10);
   EXPECT_EQ(s.cells[3].grid.at("simulations"), "10");
   EXPECT_EQ(s.cells[6].max_steps, 60);
   EXPECT_EQ(s.cells[0].max_steps, 0);
@@ -79,8 +79,8 @@ TEST(SweepSpec, GridIsACartesianProductLastKeyFastest) {
   EXPECT_EQ(s.cells[0].key, "paper/mcts/simulations=10,vo_geometry=endpoint/1");
   EXPECT_EQ(s.cells[1].key, "paper/mcts/simulations=10,vo_geometry=cone/1");
   EXPECT_EQ(s.cells[2].key, "paper/mcts/simulations=20,vo_geometry=endpoint/1");
-  EXPECT_EQ(s.cells[3].params.text("vo_geometry"), "cone");
-  EXPECT_EQ(s.cells[3].params.real("c"), 5.0);  // fixed params apply to every point
+  EXPECT_EQ(s.cells[3].params->text("vo_geometry"), "cone");
+  EXPECT_EQ(s.cells[3].params->real("c"), 5.0);  // fixed params apply to every point
   EXPECT_EQ(s.report.x, "");  // two grid keys: no default x axis
 }
 
@@ -213,11 +213,11 @@ TEST(SweepSpec, ShardsPartitionTheCellsDeterministically) {
   const Sweep s = parse(test::tiny_spec());
   std::multiset<std::string> seen;
   for (int i = 1; i <= 5; ++i)
-    for (const Cell& c : shard_cells(s.cells, i, 5)) seen.insert(c.key);
+    for (const Cell* c : shard_cells(s.cells, i, 5)) seen.insert(c->key);
   ASSERT_EQ(seen.size(), s.cells.size());
   for (const Cell& c : s.cells) EXPECT_EQ(seen.count(c.key), 1u) << c.key;
-  EXPECT_EQ(shard_cells(s.cells, 2, 5)[0].key, s.cells[1].key);
-  EXPECT_EQ(shard_cells(s.cells, 2, 5)[1].key, s.cells[6].key);
+  EXPECT_EQ(shard_cells(s.cells, 2, 5)[0]->key, s.cells[1].key);
+  EXPECT_EQ(shard_cells(s.cells, 2, 5)[1]->key, s.cells[6].key);
   EXPECT_EQ(parse_shard("3/8"), std::make_pair(3, 8));
   for (const char* bad : {"0/4", "5/4", "1", "a/b", "1/0", "-1/3"})
     EXPECT_THROW(parse_shard(bad), Error) << bad;
@@ -267,6 +267,10 @@ const BadSpec kBadSpecs[] = {
      "4:41: report.figures[0].planners", "no planner entry is labelled 'mcts'"},
     {"scenarios: [nosuch.yaml]\nseeds: [1]\nplanners: [stop]\n", false, "1:13: scenarios[0]",
      "not found"},
+    {"seeds: [1]\nplanners: [stop, straight]\nreport: {figures: [{name: a_metric, planners: [stop]},"
+     " {name: a, planners: [straight], metric: success}]}\n",
+     true, "4:63: report.figures[1].name", "would write a_metric_success.png, as report.figures[0] ('a_metric') does"},
+
     {"seeds: [1]\nplanners: [stop]\noverrides: {episode: {collision: sometimes}}\n", true,
      "4:34: episode.collision", "not one of contact | step_end"},
     {"seeds: [1]\nplanners: [stop]\noverrides: {robot: {start: [20, 20]}}\n", true,

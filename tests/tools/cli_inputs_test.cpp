@@ -146,8 +146,8 @@ TEST(CliInputs, HugeNumbersInARecord) {
   const std::vector<std::tuple<std::string, std::string, std::string>> edits = {
       // header.world.substeps and header.seed (dump(1): one space per level;
       // the header's copy of the scenario has its own, unchecked, fields)
-      {"\n   \"substeps\": 20", "\n   \"substeps\": 1e300", "record: substeps: expected an integer"},
-      {"\n   \"substeps\": 20", "\n   \"substeps\": 99999999999999999999", "record: substeps: expected an integer"},
+      {"\n   \"substeps\": 20", "\n   \"substeps\": 1e300", "record: header.world: substeps: expected an integer"},
+      {"\n   \"substeps\": 20", "\n   \"substeps\": 99999999999999999999", "record: header.world: substeps: expected an integer"},
       {"\n   \"substeps\": 20", "\n   \"substeps\": 1e400", "not JSON"},
       {"\n  \"seed\": 1", "\n  \"seed\": -1", "record: header.seed"},
   };

@@ -1,0 +1,3 @@
+# expect: metrics.personal_space
+robot: {start: [1, 1], goal: [9, 9]}
+metrics: {personal_space: 1e9}
