@@ -35,8 +35,9 @@ inline constexpr long kEpisodeSteps = 10'000'000;
 
 // --- Sweeps ---------------------------------------------------------------
 /// Cells (scenarios x planners x grid points x seeds) of one sweep. Planning
-/// holds ~11 KB per cell (each copies its planner's parameters): ~1.1 GB at
-/// the cap, measured. The paper's two specs have 1450 and 2900 cells.
+/// holds ~0.8 KB per cell (the cells of a grid point share their Params):
+/// 136 MB at the cap, measured (docs/hardening.md). The paper's two specs
+/// have 1450 and 2900 cells.
 inline constexpr std::size_t kSweepCells = 100'000;
 /// Seeds: the largest seed value (as episode.seed).
 inline constexpr long kMaxSeed = long{1} << 62;

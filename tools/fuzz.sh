@@ -22,7 +22,9 @@ nice cmake --build "$BUILD" -j"$JOBS" --target fuzz_scenario fuzz_playback fuzz_
 # Seed corpora: every shipped scenario; every shipped CSV and the head of the
 # reference's obstacle files when the paper folder sits beside the project.
 TARGETS=(${FUZZ_TARGETS:-scenario playback record sweep_spec expect})
-for t in "${TARGETS[@]}"; do mkdir -p "$BUILD/corpus/$t" "$BUILD/seed/$t"; done
+for t in "${TARGETS[@]}"; do mkdir -p "$BUILD/corpus/$t"; done
+# Every target's seed folder, also when FUZZ_TARGETS names fewer (the copies below fill all).
+for t in scenario playback record sweep_spec expect; do mkdir -p "$BUILD/seed/$t"; done
 mkdir -p "$BUILD/crashes"
 find scenarios fuzz/regressions -name "*.yaml" -exec cp {} "$BUILD/seed/scenario/" \;
 find scenarios fuzz/regressions -name "*.csv" -exec cp {} "$BUILD/seed/playback/" \;
