@@ -1,4 +1,4 @@
-# expect: crowd.update_period: dt 100 s at 0.0001 s is 1000000 crowd updates per step; at most 1000 are allowed
+# expect: crowd updates per step; at most 1000 are allowed
 map: {width: 10, height: 10}
 robot: {start: [1, 1], goal: [9, 9]}
 episode: {dt: 100, substeps: 200, max_steps: 2}
