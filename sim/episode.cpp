@@ -114,7 +114,7 @@ Episode::Episode(const Scenario& scenario, const RunOptions& options)
     : options_(options),
       world_(std::make_unique<World>(scenario, options.seed)),
       record_(header_record(scenario, *world_, options)),
-      metrics_(record_.world, record_.initial_robot) {
+      metrics_(record_.world, record_.initial_robot, scenario.metrics) {
   const ProblemSpec& problem = world_->problem();
   max_steps_ = options.max_steps > 0 ? options.max_steps : problem.max_steps;
   d_max_ = problem.distance_scale();
