@@ -910,18 +910,12 @@ double NmpcRateObjective::violation(const double* U) const {
   return worst;
 }
 
-std::vector<double> NmpcRateObjective::steer_to_goal() const {
+std::vector<double> NmpcRateObjective::roll_out(
+    const std::function<Action(const RobotState&)>& policy) const {
   std::vector<double> u;
   RobotState r = robot_;
-  const Vec2 goal = goal_;
   for (int k = 0; k < horizon(); ++k) {
-    const Vec2 to_goal = goal - r.position;
-    const double distance = to_goal.norm();
-    const double error = distance > 0.0 ? angle_diff(std::atan2(to_goal.y(), to_goal.x()), r.heading) : 0.0;
-    const BodyRate wanted{std::min(r.max_speed * std::max(0.0, std::cos(error)), distance / dt_),
-                          error / dt_};
-    const Action a = feasible_command(wanted, r, limits_, dt_);
-    const BodyRate done = body_rate(a, limits_);
+    const BodyRate done = body_rate(policy(r), limits_);
     const std::array<double, 2> c = command(done);
     u.push_back(c[0]);
     u.push_back(c[1]);
@@ -932,19 +926,19 @@ std::vector<double> NmpcRateObjective::steer_to_goal() const {
   return u;
 }
 
+std::vector<double> NmpcRateObjective::steer_to_goal() const {
+  return roll_out([&](const RobotState& r) {
+    const Vec2 to_goal = goal_ - r.position;
+    const double distance = to_goal.norm();
+    const double error = distance > 0.0 ? angle_diff(std::atan2(to_goal.y(), to_goal.x()), r.heading) : 0.0;
+    const BodyRate wanted{std::min(r.max_speed * std::max(0.0, std::cos(error)), distance / dt_),
+                          error / dt_};
+    return feasible_command(wanted, r, limits_, dt_);
+  });
+}
+
 std::vector<double> NmpcRateObjective::braking() const {
-  std::vector<double> u;
-  RobotState r = robot_;
-  for (int k = 0; k < horizon(); ++k) {
-    const BodyRate done = body_rate(braking_primitive(r, limits_, dt_), limits_);
-    const std::array<double, 2> c = command(done);
-    u.push_back(c[0]);
-    u.push_back(c[1]);
-    advance_on_arc(r.position, r.heading, done, dt_);
-    r.speed = done.v;
-    r.turn_rate = done.omega;
-  }
-  return u;
+  return roll_out([&](const RobotState& r) { return braking_primitive(r, limits_, dt_); });
 }
 
 // --------------------------------------------------- NmpcReferenceObjective

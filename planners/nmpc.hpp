@@ -19,6 +19,7 @@
 //   annealing. The paper's robot only (heading_jump).
 // docs/baselines.md lists every difference from the references.
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "core/kinematics.hpp"
@@ -221,6 +222,9 @@ class NmpcRateObjective {
   /// The model's command pair for a body rate.
   std::array<double, 2> command(const BodyRate& r) const;
   void forward(const double* U) const;
+  /// Per-step commands (2N) of the robot following `policy` from its current
+  /// state, each command clamped by the policy and executed on its arc.
+  std::vector<double> roll_out(const std::function<Action(const RobotState&)>& policy) const;
   /// Adds to grad (size()) the gradient of a function of the positions
   /// whose gradient with respect to p_{k+1} is dp[k] (k < `steps`).
   void backward(const std::vector<Vec2>& dp, int steps, double* grad) const;
