@@ -299,8 +299,10 @@ py::dict run_episode_py(const py::handle& scenario_in, const py::object& planner
     made = std::make_unique<PyPlanner>(planner, name,
                                        capacity > 0 ? capacity : default_capacity(*scenario), options.seed);
   }
-  if (!record_path.empty()) cli::check_output_file("record", record_path);
-  if (!gif_path.empty()) cli::check_output_file("gif", gif_path);
+  // The CLI's output guard: writable, not an input (the scenario or its data
+  // files, by device and inode), not the same file twice.
+  cli::check_outputs(cli::scenario_inputs(scenario->path, *scenario),
+                     {{"record", record_path, false}, {"gif", gif_path, false}});
 #ifdef VOMCTS_HAVE_RENDER
   std::unique_ptr<render::EpisodeFrames> frames;
   if (!gif_path.empty()) {

@@ -109,3 +109,13 @@ class WrongShape:
 def test_python_planner_wrong_shape():
     with pytest.raises(ValueError, match="two numbers"):
         vomcts.run_episode(str(PAPER), WrongShape(), seed=1)
+
+
+def test_run_episode_refuses_the_scenario_as_its_record(tmp_path):
+    # The CLI's output guard: an output that is an input is refused before any work.
+    scenario = tmp_path / "paper.yaml"
+    scenario.write_bytes(PAPER.read_bytes())
+    before = scenario.read_bytes()
+    with pytest.raises(Exception, match="record"):
+        vomcts.run_episode(str(scenario), "straight", seed=1, max_steps=5, record=scenario)
+    assert scenario.read_bytes() == before
