@@ -42,6 +42,11 @@ for f in ../shared/paper/obstacles/obs_0[0-2].csv; do
   [ -f "$f" ] && head -n 200 "$f" > "$BUILD/seed/playback/head_$(basename "$f")"
 done
 
+runs=()
+if [ -n "${FUZZ_RUNS:-}" ]; then
+  [[ "$FUZZ_RUNS" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: FUZZ_RUNS must be an integer" >&2; exit 2; }
+  runs=(-runs="$FUZZ_RUNS")
+fi
 status=0
 per_target=$((SECONDS_TOTAL / ${#TARGETS[@]}))
 for target in "${TARGETS[@]}"; do
@@ -53,7 +58,7 @@ for target in "${TARGETS[@]}"; do
   [ "$target" = expect ] && dict=(-dict=fuzz/expect.dict)
   start=$(date +%s)
   set +e
-  nice "$BUILD/fuzz/fuzz_$target" "$BUILD/corpus/$target" "$BUILD/seed/$target" "${dict[@]}" \
+  nice "$BUILD/fuzz/fuzz_$target" "$BUILD/corpus/$target" "$BUILD/seed/$target" "${dict[@]}" "${runs[@]}" \
     -max_total_time="$per_target" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
     -artifact_prefix="$BUILD/crashes/$target-" -print_final_stats=1 >"$log" 2>&1
   rc=$?
