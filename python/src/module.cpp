@@ -4,6 +4,7 @@
 // runs; this file converts and releases the GIL around the long calls.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <sstream>
@@ -145,6 +146,7 @@ class EnvCore {
   }
 
   int capacity() const { return capacity_; }
+  const Scenario& scenario() const { return *scenario_; }
   std::shared_ptr<Problem> problem() const { return problem_; }
   bool done() const { return episode_ && episode_->done(); }
 
@@ -260,11 +262,39 @@ class PyPlanner : public Planner {
   std::shared_ptr<Problem> problem_;
 };
 
+// ------------------------------------------------------------ output guard
+
+/// Every file a scenario loaded in this process read (the scenario files and
+/// their playback CSVs). write_gif gets frames, not an episode, so it cannot
+/// name the episode's inputs: it keeps clear of all of these instead.
+std::vector<std::string>& loaded_inputs() {
+  static std::vector<std::string> inputs;
+  return inputs;
+}
+
+ScenarioPtr note_inputs(ScenarioPtr scenario) {
+  std::vector<std::string>& all = loaded_inputs();
+  for (std::string& in : cli::scenario_inputs(scenario->path, *scenario))
+    if (!in.empty() && std::find(all.begin(), all.end(), in) == all.end()) all.push_back(std::move(in));
+  return scenario;
+}
+
+/// The CLI's output guard (cli::check_outputs) for one output named by a
+/// Python call: not one of `inputs` (by device and inode, links followed),
+/// not a folder or a device, its folder writable. An existing file is then
+/// replaced by write_file_atomically, which keeps its mode and refuses a
+/// read-only or hard-linked one.
+void check_python_output(const std::string& call, const std::string& path,
+                         const std::vector<std::string>& inputs) {
+  VOMCTS_CHECK(!path.empty(), call, ": the path is empty");
+  cli::check_outputs(inputs, {{call, path, false}});
+}
+
 ScenarioPtr scenario_from(const py::handle& scenario) {
   if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
     const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
     try {
-      return std::make_shared<Scenario>(cli::load_checked_scenario(path));
+      return note_inputs(std::make_shared<Scenario>(cli::load_checked_scenario(path)));
     } catch (const Error& e) {
       raise_scenario_error(e);
     }
@@ -417,7 +447,7 @@ PYBIND11_MODULE(_core, m) {
             try {
               Scenario s = parse_scenario(text, name, base_dir);
               cli::check_planner_blocks(s, {});
-              return std::make_shared<Scenario>(std::move(s));
+              return note_inputs(std::make_shared<Scenario>(std::move(s)));
             } catch (const Error& e) {
               raise_scenario_error(e);
             }
@@ -470,7 +500,10 @@ PYBIND11_MODULE(_core, m) {
       .def("step", &EnvCore::step, py::arg("action"))
       .def("observation", &EnvCore::observation)
       .def("record", [](EnvCore& e) { return record_to_python(e.record()); })
-      .def("save_record", [](EnvCore& e, const std::string& path) { write_record(e.record(), path); })
+      .def("save_record", [](EnvCore& e, const std::string& path) {
+        check_python_output("save_record", path, cli::scenario_inputs(e.scenario().path, e.scenario()));
+        write_record(e.record(), path);
+      })
       .def("episode_hash", [](EnvCore& e) { return hash_hex(e.record().summary.hash); })
       .def("summary", [](EnvCore& e) { return summary_to_python(e.record()); })
       .def("render", &EnvCore::render, py::arg("width") = 640, py::arg("height") = 640, py::arg("overlays") = "")
@@ -551,6 +584,7 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("write_gif", [](const std::vector<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>>& frames,
                         const std::string& path, int delay_cs) {
+    check_python_output("write_gif", path, loaded_inputs());
 #ifdef VOMCTS_HAVE_RENDER
     VOMCTS_CHECK(!frames.empty(), "write_gif: no frames");
     const auto& first = frames.front();
