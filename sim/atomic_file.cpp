@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <ios>
 
 #include "core/error.hpp"
@@ -177,7 +178,8 @@ void append_line(const std::string& path, const std::string& line) {
   }
 }
 
-std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+void read_file_chunks(const std::string& path, std::size_t max_bytes,
+                      const std::function<void(std::string_view)>& on_chunk) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     VOMCTS_CHECK(errno != ENOENT && errno != ENOTDIR, path, ": no such file");
@@ -192,17 +194,26 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   Fd f;
   f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   VOMCTS_CHECK(f.fd >= 0, path, ": cannot read: ", std::strerror(errno));
-  std::string text;
-  if (S_ISREG(st.st_mode)) text.reserve(static_cast<std::size_t>(st.st_size));
+  std::size_t total = 0;
   char buf[1 << 16];
   for (;;) {
     const ssize_t n = ::read(f.fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     VOMCTS_CHECK(n >= 0, path, ": read error: ", std::strerror(errno));
     if (n == 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-    VOMCTS_CHECK(text.size() <= max_bytes, path, ": too large (more than ", max_bytes, " bytes)");
+    total += static_cast<std::size_t>(n);
+    VOMCTS_CHECK(total <= max_bytes, path, ": too large (more than ", max_bytes, " bytes)");
+    on_chunk(std::string_view(buf, static_cast<std::size_t>(n)));
   }
+}
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  std::string text;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uintmax_t>(st.st_size) <= max_bytes)
+    text.reserve(static_cast<std::size_t>(st.st_size));
+  read_file_chunks(path, max_bytes, [&](std::string_view chunk) { text.append(chunk); });
   return text;
 }
 

@@ -4,7 +4,9 @@
 // This protects against a failing or killed process, not a power cut (no fsync).
 // Line files (jsonl) grow by whole lines through append_line().
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vomcts {
@@ -66,5 +68,9 @@ void append_line(const std::string& path, const std::string& line);
 /// Reads a whole regular file (or a pipe); throws vomcts::Error naming the path when it is
 /// missing, a directory, a device, unreadable, or larger than `max_bytes`.
 std::string read_text_file(const std::string& path, std::size_t max_bytes = std::size_t{512} << 20);
+/// The same checks and errors, but the file is handed to `on_chunk` piece by
+/// piece (64 KiB) instead of being held whole: for readers that stream.
+void read_file_chunks(const std::string& path, std::size_t max_bytes,
+                      const std::function<void(std::string_view)>& on_chunk);
 
 }  // namespace vomcts

@@ -1,11 +1,14 @@
 #include "sim/scenario.hpp"
 
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -551,142 +554,210 @@ Scenario load_scenario(const std::string& path) {
 
 namespace {
 
-/// One CSV row, compact: ~24 bytes against the text's ~17 (see limits.hpp).
+/// Where a playback CSV is read from: text in memory, or a regular file read
+/// in chunks (twice: the text is never held whole, docs/hardening.md "Limits").
+struct PlaybackSource {
+  const std::string* text = nullptr;  ///< or null: stream `path`
+  std::string path;
+};
+
+/// Calls on_line(line_no, line) for every line of the source (1-based; the
+/// last line may lack its newline), holding at most one line of a file.
+template <typename OnLine>
+void for_each_line(const PlaybackSource& src, OnLine&& on_line) {
+  int line_no = 0;
+  if (src.text) {
+    const std::string_view text(*src.text);
+    for (std::size_t pos = 0; pos < text.size();) {
+      std::size_t eol = text.find('\n', pos);
+      if (eol == std::string_view::npos) eol = text.size();
+      on_line(++line_no, text.substr(pos, eol - pos));
+      pos = eol + 1;
+    }
+    return;
+  }
+  std::string carry;  // a line split across two chunks
+  read_file_chunks(src.path, limits::kPlaybackFileBytes, [&](std::string_view chunk) {
+    while (!chunk.empty()) {
+      const std::size_t eol = chunk.find('\n');
+      if (eol == std::string_view::npos) {
+        carry.append(chunk);
+        return;
+      }
+      if (carry.empty()) {
+        on_line(++line_no, chunk.substr(0, eol));
+      } else {
+        carry.append(chunk.substr(0, eol));
+        on_line(++line_no, std::string_view(carry));
+        carry.clear();
+      }
+      chunk.remove_prefix(eol + 1);
+    }
+  });
+  if (!carry.empty()) on_line(++line_no, std::string_view(carry));
+}
+
+/// One CSV row, as read.
 struct PlaybackRow {
   double x, y;
   std::int32_t id;
-  std::uint32_t step : 31;
-  std::uint32_t removed : 1;  // the optional fifth column
+  std::uint32_t step;
+  bool removed;  // the optional fifth column
 };
 
-std::vector<PlaybackRow> read_playback_rows(std::string_view text, const std::string& path,
-                                            int& steps) {
-  std::vector<PlaybackRow> rows;
-  rows.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);  // no doubling
-  std::size_t pos = 0;
-  int line_no = 0;
-  while (pos < text.size()) {
-    std::size_t eol = text.find('\n', pos);
-    if (eol == std::string_view::npos) eol = text.size();
-    std::string_view line = text.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line[0] == '#') continue;
-    if (line.substr(0, 4) == "step") continue;  // header
-    std::string f[5];
-    int n = 0;
-    std::size_t at = 0;
-    bool extra = false;
-    while (at <= line.size()) {
-      std::size_t comma = line.find(',', at);
-      if (comma == std::string_view::npos) comma = line.size();
-      if (n < 5) f[n] = std::string(line.substr(at, comma - at));
-      else extra = true;
-      ++n;
-      at = comma + 1;
-    }
-    const auto step = n >= 1 ? parse_integer(f[0]) : std::nullopt;
-    const auto id = n >= 2 ? parse_integer(f[1]) : std::nullopt;
-    const auto x = n >= 3 ? parse_real(f[2]) : std::nullopt;
-    const auto y = n >= 4 ? parse_real(f[3]) : std::nullopt;
-    VOMCTS_CHECK((n == 4 || (n == 5 && (f[4] == "0" || f[4] == "1"))) && !extra && step && id && x && y,
-                 path, ":", line_no,
-                 ": expected step,id,x,y[,removed] with integer step and id, finite x, y and removed 0 or 1");
-    VOMCTS_CHECK(*step >= 0 && *step <= limits::kEpisodeSteps && *id >= 0 && *id <= 1000000000,
-                 path, ":", line_no, ": step or id out of range");
-    const bool removed = n == 5 && f[4] == "1";
-    VOMCTS_CHECK(!(removed && *step == 0), path, ":", line_no, ": obstacle ", *id,
-                 " is marked removed at step 0 (leave out an obstacle that is not there at the start)");
-    rows.push_back({*x, *y, static_cast<std::int32_t>(*id), static_cast<std::uint32_t>(*step), removed ? 1u : 0u});
-    steps = std::max(steps, static_cast<int>(*step) + 1);
+/// The row on `line`, or nothing for a blank, comment or header line.
+std::optional<PlaybackRow> parse_playback_row(std::string_view line, const std::string& path, int line_no) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  if (line.empty() || line[0] == '#') return std::nullopt;
+  if (line.substr(0, 4) == "step") return std::nullopt;  // header
+  std::string f[5];
+  int n = 0;
+  std::size_t at = 0;
+  bool extra = false;
+  while (at <= line.size()) {
+    std::size_t comma = line.find(',', at);
+    if (comma == std::string_view::npos) comma = line.size();
+    if (n < 5) f[n] = std::string(line.substr(at, comma - at));
+    else extra = true;
+    ++n;
+    at = comma + 1;
   }
-  return rows;
+  const auto step = n >= 1 ? parse_integer(f[0]) : std::nullopt;
+  const auto id = n >= 2 ? parse_integer(f[1]) : std::nullopt;
+  const auto x = n >= 3 ? parse_real(f[2]) : std::nullopt;
+  const auto y = n >= 4 ? parse_real(f[3]) : std::nullopt;
+  VOMCTS_CHECK((n == 4 || (n == 5 && (f[4] == "0" || f[4] == "1"))) && !extra && step && id && x && y,
+               path, ":", line_no,
+               ": expected step,id,x,y[,removed] with integer step and id, finite x, y and removed 0 or 1");
+  VOMCTS_CHECK(*step >= 0 && *step <= limits::kEpisodeSteps && *id >= 0 && *id <= 1000000000,
+               path, ":", line_no, ": step or id out of range");
+  const bool removed = n == 5 && f[4] == "1";
+  VOMCTS_CHECK(!(removed && *step == 0), path, ":", line_no, ": obstacle ", *id,
+               " is marked removed at step 0 (leave out an obstacle that is not there at the start)");
+  return PlaybackRow{*x, *y, static_cast<std::int32_t>(*id), static_cast<std::uint32_t>(*step), removed};
 }
 
-/// The rows of `text` sorted by (id, step), each (id, step) once.
-std::vector<PlaybackRow> sorted_playback_rows(const std::string& text, const std::string& path,
-                                              int& steps) {
-  std::vector<PlaybackRow> rows = read_playback_rows(text, path, steps);
-  VOMCTS_CHECK(!rows.empty(), path, ": no trajectory rows (expected step,id,x,y lines)");
-  // In place (std::stable_sort would take a buffer as large as the rows).
-  std::sort(rows.begin(), rows.end(), [](const PlaybackRow& a, const PlaybackRow& b) {
-    return a.id != b.id ? a.id < b.id : a.step < b.step;
+/// A row's (id, step, removed) in 8 bytes, ordered by id, then step: the
+/// first pass keeps only these (ids <= 1e9 < 2^30, steps <= 1e7 < 2^24).
+using RowKey = std::uint64_t;
+constexpr RowKey row_key(const PlaybackRow& r) {
+  return (RowKey{static_cast<std::uint32_t>(r.id)} << 25) | (RowKey{r.step} << 1) | RowKey{r.removed};
+}
+constexpr std::int32_t key_id(RowKey k) { return static_cast<std::int32_t>(k >> 25); }
+constexpr std::uint32_t key_step(RowKey k) { return static_cast<std::uint32_t>((k >> 1) & 0xFFFFFF); }
+constexpr bool key_removed(RowKey k) { return (k & 1) != 0; }
+
+/// ":LINE" of the `nth` row (in file order) of obstacle `id` at `step`, for
+/// errors (the first pass keeps no line numbers).
+std::string line_of(const PlaybackSource& src, std::uint32_t step, std::int32_t id, int nth) {
+  int seen = 0, found = 0;
+  for_each_line(src, [&](int line_no, std::string_view line) {
+    if (found) return;
+    const std::optional<PlaybackRow> r = parse_playback_row(line, src.path, line_no);
+    if (r && r->id == id && r->step == step && ++seen == nth) found = line_no;
   });
-  // Rows keep no line numbers (memory); an error path finds the line of the
-  // `nth` row "step,id," in the text.
-  auto line_of = [&](std::uint32_t step, std::int32_t id, int nth) {
-    const std::string prefix = detail::concat(step, ",", id, ",");
-    int line_no = 0, seen = 0;
-    for (std::size_t pos = 0; pos < text.size();) {
-      ++line_no;
-      if (text.compare(pos, prefix.size(), prefix) == 0 && ++seen == nth) return ":" + std::to_string(line_no);
-      const std::size_t eol = text.find('\n', pos);
-      pos = eol == std::string::npos ? text.size() : eol + 1;
-    }
-    return std::string();
-  };
-  for (std::size_t k = 1; k < rows.size(); ++k)
-    if (rows[k].id == rows[k - 1].id && rows[k].step == rows[k - 1].step)
-      throw Error(detail::concat(path, line_of(rows[k].step, rows[k].id, 2), ": obstacle ", rows[k].id,
-                                 " listed twice at step ", rows[k].step));
-  // Within a track (from step 0 without a gap), nothing may follow a removal.
-  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
-    if (!rows[k].removed || rows[k + 1].id != rows[k].id) continue;
-    std::size_t first = k;
-    while (first > 0 && rows[first - 1].id == rows[k].id) --first;
-    if (rows[first].step != 0 || rows[k].step != k - first) continue;  // not in the replayed track
-    throw Error(detail::concat(path, line_of(rows[k + 1].step, rows[k].id, 1), ": obstacle ", rows[k].id,
-                               " listed at step ", rows[k + 1].step, " after its removal at step ", rows[k].step));
-  }
-  return rows;
+  return found ? ":" + std::to_string(found) : std::string();
 }
 
-std::shared_ptr<const PlaybackData> tracks_of(std::vector<PlaybackRow> rows, const std::string& path,
-                                              int steps) {
-  auto data = std::make_shared<PlaybackData>();
-  data->path = path;
-  data->steps = steps;
+/// One replayed track: obstacle `id` from step 0 for `length` steps without a
+/// gap, ending with a removal when `removed`.
+struct TrackExtent {
+  std::int32_t id;
+  std::uint32_t length;
+  bool removed;
+};
+
+/// First pass: checks every row and finds the tracks, holding 8 bytes per row.
+std::vector<TrackExtent> playback_extents(const PlaybackSource& src, int& steps, std::size_t rows_hint) {
+  const std::string& path = src.path;
+  std::vector<RowKey> keys;
+  keys.reserve(rows_hint);  // an upper bound: pages never written stay unused
+  for_each_line(src, [&](int line_no, std::string_view line) {
+    if (const std::optional<PlaybackRow> r = parse_playback_row(line, path, line_no)) {
+      keys.push_back(row_key(*r));
+      steps = std::max(steps, static_cast<int>(r->step) + 1);
+    }
+  });
+  VOMCTS_CHECK(!keys.empty(), path, ": no trajectory rows (expected step,id,x,y lines)");
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t k = 1; k < keys.size(); ++k)
+    if ((keys[k] >> 1) == (keys[k - 1] >> 1))
+      throw Error(detail::concat(path, line_of(src, key_step(keys[k]), key_id(keys[k]), 2), ": obstacle ",
+                                 key_id(keys[k]), " listed twice at step ", key_step(keys[k])));
   // Only obstacles present at step 0 are replayed, each until the first step
   // it is missing: later rows could never be used, and a dense track up to
   // the last listed step would let a few lines ("9999999,7,1,1") cost
-  // gigabytes. So a track holds the rows from step 0 without a gap. A row
-  // marked removed ends its track (sorted_playback_rows refused rows after it).
-  for (std::size_t k = 0; k < rows.size();) {
+  // gigabytes. A row marked removed ends its track; nothing may follow it.
+  std::vector<TrackExtent> extents;
+  for (std::size_t k = 0; k < keys.size();) {
+    const std::int32_t id = key_id(keys[k]);
     std::size_t end = k;
     bool removed = false;
-    while (!removed && end < rows.size() && rows[end].id == rows[k].id &&
-           rows[end].step == static_cast<std::uint32_t>(end - k))
-      removed = rows[end++].removed != 0;
-    if (end > k) {
-      std::vector<Vec2>& track = data->positions[rows[k].id];
-      track.reserve(end - k);
-      for (std::size_t j = k; j < end; ++j) track.emplace_back(rows[j].x, rows[j].y);
-      if (removed) data->removed_after_last_row.insert(rows[k].id);
-    }
-    const std::int32_t id = rows[k].id;
+    while (!removed && end < keys.size() && key_id(keys[end]) == id && key_step(keys[end]) == end - k)
+      removed = key_removed(keys[end++]);
+    if (removed && end < keys.size() && key_id(keys[end]) == id)
+      throw Error(detail::concat(path, line_of(src, key_step(keys[end]), id, 1), ": obstacle ", id,
+                                 " listed at step ", key_step(keys[end]), " after its removal at step ",
+                                 key_step(keys[end - 1])));
+    if (end > k) extents.push_back({id, static_cast<std::uint32_t>(end - k), removed});
     k = std::max(end, k + 1);
-    while (k < rows.size() && rows[k].id == id) ++k;
+    while (k < keys.size() && key_id(keys[k]) == id) ++k;
   }
-  VOMCTS_CHECK(!data->positions.empty(), path,
-               ": no obstacle is listed at step 0 (only those are replayed)");
+  VOMCTS_CHECK(!extents.empty(), path, ": no obstacle is listed at step 0 (only those are replayed)");
+  return extents;
+}
+
+/// Both passes: the extents, then (their keys freed) the tracks filled from a
+/// second reading, 16 bytes per replayed row. Peak: the larger of the two,
+/// so at most 2x a file of the shortest rows ("0,0,0,0\n", 8 bytes).
+std::shared_ptr<const PlaybackData> read_playback(const PlaybackSource& src, std::size_t rows_hint) {
+  auto data = std::make_shared<PlaybackData>();
+  data->path = src.path;
+  std::size_t expected = 0;
+  {
+    const std::vector<TrackExtent> extents = playback_extents(src, data->steps, rows_hint);
+    const Vec2 unset(std::numeric_limits<double>::quiet_NaN(), 0.0);  // rows are finite
+    for (const TrackExtent& e : extents) {
+      data->positions[e.id].assign(e.length, unset);
+      if (e.removed) data->removed_after_last_row.insert(e.id);
+      expected += e.length;
+    }
+  }
+  std::size_t filled = 0;
+  bool changed = false;
+  for_each_line(src, [&](int line_no, std::string_view line) {
+    const std::optional<PlaybackRow> r = parse_playback_row(line, src.path, line_no);
+    if (!r) return;
+    const auto it = data->positions.find(r->id);
+    if (it == data->positions.end() || r->step >= it->second.size()) return;
+    Vec2& slot = it->second[r->step];
+    changed = changed || !std::isnan(slot.x());
+    slot = Vec2(r->x, r->y);
+    ++filled;
+  });
+  VOMCTS_CHECK(!changed && filled == expected, src.path,
+               ": the file changed while it was read (its rows differ between two readings)");
   return data;
 }
 
 }  // namespace
 
 std::shared_ptr<const PlaybackData> load_playback(const std::string& path) {
-  std::string text = read_text_file(path, limits::kPlaybackFileBytes);
-  int steps = 0;
-  std::vector<PlaybackRow> rows = sorted_playback_rows(text, path, steps);
-  std::string().swap(text);  // the text goes before the tracks are built
-  return tracks_of(std::move(rows), path, steps);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uintmax_t>(st.st_size) <= limits::kPlaybackFileBytes) {
+    // A row has at least 8 bytes ("0,0,0,0\n").
+    return read_playback({nullptr, path}, static_cast<std::size_t>(st.st_size) / 8 + 1);
+  }
+  // Not a regular file (or one the reader refuses with its own error): a pipe
+  // cannot be read twice, so its text is held (within the same limit).
+  const std::string text = read_text_file(path, limits::kPlaybackFileBytes);
+  return parse_playback(text, path);
 }
 
 std::shared_ptr<const PlaybackData> parse_playback(const std::string& text, const std::string& path) {
-  int steps = 0;
-  std::vector<PlaybackRow> rows = sorted_playback_rows(text, path, steps);  // sets steps
-  return tracks_of(std::move(rows), path, steps);
+  const auto rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  return read_playback({&text, path}, rows);
 }
 
 std::vector<ObstacleSpec> resolve_obstacles(const Scenario& s, std::uint64_t seed) {

@@ -4,11 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
+#include <thread>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 
 namespace vomcts {
 namespace {
@@ -146,6 +153,142 @@ TEST(Playback, RemovedColumnErrorsNameTheLine) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
+}
+
+// --- Playback files are streamed (read twice in chunks, never held whole) ---
+
+/// A CSV of `tracks` obstacles over `steps` steps in shuffled line order, with
+/// what the reader must cope with: a header, comments, blank and CRLF lines,
+/// gaps (a track ends at its first missing step), rows after a gap, obstacles
+/// absent at step 0, removal rows, and no newline after the last line. Long
+/// enough (~600 KB) that many lines cross the reader's 64 KiB chunks.
+std::string awkward_playback_csv(std::uint64_t seed, int tracks, int steps) {
+  Rng rng(seed);
+  std::vector<std::string> lines;
+  for (int id = 0; id < tracks; ++id) {
+    const int first = rng.bernoulli(0.1) ? 1 + static_cast<int>(rng.below(5)) : 0;
+    const int gap = rng.bernoulli(0.3) ? static_cast<int>(rng.below(steps)) : -1;
+    const int removal = rng.bernoulli(0.2) ? 1 + static_cast<int>(rng.below(steps - 1)) : -1;
+    for (int t = first; t < steps; ++t) {
+      if (t == gap) continue;
+      if (removal >= 0 && t > removal && (gap < 0 || gap > removal)) break;
+      std::string line = detail::concat(t, ",", id, ",", rng.uniform(0.0, 10.0), ",", rng.uniform(0.0, 10.0));
+      if (t == removal) line += ",1";
+      else if (rng.bernoulli(0.1)) line += ",0";
+      if (rng.bernoulli(0.05)) line += "\r";
+      lines.push_back(line);
+    }
+  }
+  for (std::size_t k = lines.size(); k > 1; --k) std::swap(lines[k - 1], lines[rng.below(k)]);
+  std::string text = "step,id,x,y\n# made by the test\n";
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    text += lines[k];
+    if (k % 997 == 0) text += "\n\n# a comment line between rows";
+    if (k + 1 < lines.size()) text += "\n";
+  }
+  return text;
+}
+
+/// What the file means, read the plainest way (every row in a map): the
+/// rows of each obstacle listed at step 0, from step 0 up to its first gap,
+/// ending at a removal row.
+std::map<int, std::vector<Vec2>> plain_tracks(const std::string& text, std::set<int>& removed) {
+  std::map<std::pair<int, int>, std::pair<Vec2, bool>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#' || line.rfind("step", 0) == 0) continue;
+    std::istringstream f(line);
+    std::string step, id, x, y, rem;
+    std::getline(f, step, ',');
+    std::getline(f, id, ',');
+    std::getline(f, x, ',');
+    std::getline(f, y, ',');
+    std::getline(f, rem, ',');
+    rows[{std::stoi(id), std::stoi(step)}] = {Vec2(std::stod(x), std::stod(y)), rem == "1"};
+  }
+  std::map<int, std::vector<Vec2>> tracks;
+  for (const auto& [key, row] : rows) {
+    const auto [id, step] = key;
+    if (step == 0) tracks[id];
+    auto it = tracks.find(id);
+    if (it == tracks.end() || static_cast<int>(it->second.size()) != step || removed.count(id)) continue;
+    it->second.push_back(row.first);
+    if (row.second) removed.insert(id);
+  }
+  return tracks;
+}
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / (name + "." + std::to_string(::getpid()));
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+TEST(Playback, AFileStreamedInChunksReadsAsItsTextAndAsThePlainReading) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    const std::string text = awkward_playback_csv(seed, 60, 500);
+    ASSERT_GT(text.size(), std::size_t{10} << 16) << "must span many chunks";
+    const auto path = write_temp("vomcts_stream_playback.csv", text);
+    const auto from_file = load_playback(path.string());
+    const auto from_text = parse_playback(text, path.string());
+    std::set<int> removed;
+    const auto plain = plain_tracks(text, removed);
+    ASSERT_FALSE(plain.empty());
+    EXPECT_EQ(from_file->positions, plain) << "seed " << seed;
+    EXPECT_EQ(from_text->positions, plain) << "seed " << seed;
+    EXPECT_EQ(from_file->removed_after_last_row, removed);
+    EXPECT_EQ(from_text->removed_after_last_row, removed);
+    EXPECT_EQ(from_file->steps, 500);
+    EXPECT_EQ(from_text->steps, 500);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(Playback, ErrorsInAStreamedFileNameTheirLine) {
+  // Rows far apart (different chunks): the message names the second listing.
+  std::string text = "step,id,x,y\n";
+  for (int t = 0; t < 8000; ++t) text += detail::concat(t, ",", 1, ",5.000001,5.000002\n");
+  text += "7,1,4,4\n";
+  const int second_line = 1 + 8000 + 1;  // the header, 8000 rows, then this one
+  const auto path = write_temp("vomcts_dup_playback.csv", text);
+  try {
+    load_playback(path.string());
+    ADD_FAILURE() << "duplicate accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              detail::concat(path.string(), ":", second_line, ": obstacle 1 listed twice at step 7"));
+  }
+  // A row after a removal, and a malformed row near the end.
+  std::ofstream(path, std::ios::binary) << text.substr(0, text.size() - 8) << "8000,1,5,5,1\n8001,1,5,5\n";
+  try {
+    load_playback(path.string());
+    ADD_FAILURE() << "row after removal accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), detail::concat(path.string(), ":", 8003,
+                                                    ": obstacle 1 listed at step 8001 after its removal at step 8000"));
+  }
+  std::ofstream(path, std::ios::binary) << text.substr(0, text.size() - 8) << "8000,1,5,x";
+  try {
+    load_playback(path.string());
+    ADD_FAILURE() << "bad row accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(detail::concat(path.string(), ":", 8002, ": expected step,id,x,y")),
+              std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Playback, APipeIsReadOnceAsText) {
+  // A pipe cannot be read twice: its text is held (within the same limit).
+  const std::string text = awkward_playback_csv(4, 20, 200);
+  const auto fifo = std::filesystem::temp_directory_path() / ("vomcts_playback_fifo." + std::to_string(::getpid()));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << text; });
+  const auto from_pipe = load_playback(fifo.string());
+  writer.join();
+  std::filesystem::remove(fifo);
+  EXPECT_EQ(from_pipe->positions, parse_playback(text, "x.csv")->positions);
 }
 
 }  // namespace
