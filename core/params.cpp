@@ -51,12 +51,6 @@ ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<std::
   return s;
 }
 
-std::string format_real(double v) {
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
-}
-
 std::optional<double> parse_real(const std::string& text) {
   double v = 0.0;
   const char* end = text.data() + text.size();

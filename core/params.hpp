@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"  // format_real
+
 namespace vomcts {
 
 enum class ParamType { real, integer, boolean, choice };
@@ -63,7 +65,5 @@ std::optional<bool> parse_bool(const std::string& text);
 /// A name that can name files and keys: non-empty, letters, digits and _ . + - only
 /// (planner names, sweep labels and scenario names).
 bool is_plain_name(const std::string& s);
-/// Shortest text that reads back as exactly v.
-std::string format_real(double v);
 
 }  // namespace vomcts

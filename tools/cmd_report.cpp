@@ -19,10 +19,8 @@ namespace vomcts::cli {
 namespace {
 
 std::string x_cell(const GroupSummary& g) {
-  char xs[64];
-  if (g.x) std::snprintf(xs, sizeof xs, "%g", *g.x);
-  else std::snprintf(xs, sizeof xs, "%s", g.params.empty() ? "-" : g.params.c_str());
-  return xs;
+  if (g.x) return format_real(*g.x);
+  return g.params.empty() ? "-" : g.params;
 }
 
 /// "0.62 [0.48, 0.74]", "0.62" without an interval, "-" when undefined.
