@@ -13,10 +13,10 @@ namespace vomcts::limits {
 inline constexpr std::size_t kScenarioFileBytes = std::size_t{64} << 20;
 /// Bytes of one sweep spec.
 inline constexpr std::size_t kSweepSpecBytes = std::size_t{16} << 20;
-/// Bytes of a playback CSV. Loading holds the text and 24 bytes per row, then
-/// 24 + 16 bytes per row: ~2.4x a file of typical 17-byte rows, 5x one of
-/// minimal 8-byte rows (640 MB at this limit).
-inline constexpr std::size_t kPlaybackFileBytes = std::size_t{128} << 20;
+/// Bytes of a playback CSV. It is streamed (never held whole): 8 bytes per
+/// row in a first pass, then 16 bytes per replayed row, so at most 2x a file
+/// of minimal 8-byte rows (1 GiB at this limit); measured 0.9x-1.6x.
+inline constexpr std::size_t kPlaybackFileBytes = std::size_t{512} << 20;
 /// Bytes of an episode record read back (replay).
 inline constexpr std::size_t kRecordFileBytes = std::size_t{512} << 20;
 
