@@ -1,7 +1,10 @@
 // libFuzzer target: the sweep spec loader (sweep/spec.cpp) with the strict
 // YAML reader in front. Any input must load or throw vomcts::Error; a spec
 // that loads must respect the cell cap and give every cell a unique key.
-// Scenario entries resolve against the shipped scenarios/ folder.
+// Scenario entries resolve against the shipped scenarios/ folder. Specs that
+// name the shared data beside the project (the reference's obstacle files,
+// the pedestrian datasets) are left out: loading 100 playback files takes
+// seconds per input, and the playback reader has a target of its own.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +17,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  if (text.find("shared/") != std::string::npos) return -1;  // not kept in the corpus
   try {
     const vomcts::Sweep sw = vomcts::parse_sweep(text, "fuzz_spec.yaml", VOMCTS_FUZZ_SCENARIO_DIR);
     if (sw.cells.size() > vomcts::limits::kSweepCells) {

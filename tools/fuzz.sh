@@ -23,7 +23,9 @@ nice cmake --build "$BUILD" -j"$JOBS" --target fuzz_scenario fuzz_playback fuzz_
 # reference's obstacle files when the paper folder sits beside the project.
 TARGETS=(${FUZZ_TARGETS:-scenario playback record sweep_spec expect})
 for t in "${TARGETS[@]}"; do mkdir -p "$BUILD/corpus/$t"; done
-# Every target's seed folder, also when FUZZ_TARGETS names fewer (the copies below fill all).
+# Every target's seed folder, also when FUZZ_TARGETS names fewer (the copies below fill all),
+# made afresh each run (a seed dropped from the list must not linger).
+rm -rf "$BUILD/seed"
 for t in scenario playback record sweep_spec expect; do mkdir -p "$BUILD/seed/$t"; done
 mkdir -p "$BUILD/crashes"
 find scenarios fuzz/regressions -name "*.yaml" -exec cp {} "$BUILD/seed/scenario/" \;
@@ -33,6 +35,8 @@ find fuzz/seeds fuzz/regressions -name "*.json" -exec cp {} "$BUILD/seed/record/
 # the shipped regression files (each holds one) and the hostile cases.
 mkdir -p "$BUILD/seed/sweep_spec" "$BUILD/seed/expect"
 for f in experiments/*.yaml tests/hostile/spec/*.yaml; do
+  # Not the specs that load the shared data beside the project (fuzz_sweep_spec skips them).
+  grep -q 'shared/' "$f" && continue
   sed -e 's#\.\./scenarios/##g; s#\.\./\.\./\.\./scenarios/##g' "$f" > "$BUILD/seed/sweep_spec/$(basename "$(dirname "$f")")_$(basename "$f")"
 done
 for f in scenarios/regression/*.yaml tests/hostile/expect/*.yaml; do
