@@ -3,12 +3,12 @@
 # in a walled corridor) and real recorded pedestrians among the scenes' walls
 # (ETH, HOTEL, ZARA01, ZARA02, UCY students03; ../shared/datasets beside the
 # checkout). MCTS with and without VO at m 10 and 100, the reactive VO planner,
-# vomcts' DWA and NMPC. Contact collisions. 20 seeds per cell (980 episodes,
-# about 15-20 min on one thread of a shared 2-core machine; docs/results_crowds.md);
-# the issue asks for 50, which is `seeds: {from: 0, count: 50}` here.
+# both DWAs and both NMPCs (the authors' formulation and vomcts' own).
+# Contact collisions. 50 seeds per cell: 13 planner configurations x 7 scenes
+# x 50 = 4550 episodes (time on one thread: docs/results_crowds.md).
 #   nice vomcts sweep experiments/crowds.yaml --out runs/crowds --jobs 1 && vomcts report runs/crowds
 name: crowds
-description: paper planners among ORCA, social-force and recorded (ETH/UCY) pedestrians, 20 seeds
+description: paper planners among ORCA, social-force and recorded (ETH/UCY) pedestrians, 50 seeds
 scenarios:
   - ../scenarios/crowd_orca.yaml
   - ../scenarios/crowd_social_force.yaml
@@ -17,13 +17,19 @@ scenarios:
   - ../scenarios/zara01.yaml
   - ../scenarios/zara02.yaml
   - ../scenarios/students03.yaml
-seeds: {from: 0, count: 20}
+seeds: {from: 0, count: 50}
 planners:
   - name: mcts_vo_tree
     grid: {simulations: [10, 100]}
   - name: mcts
     grid: {simulations: [10, 100]}
+  - name: mcts_vo_rollout
+    grid: {simulations: [10, 100]}
+  - name: mcts_vo2
+    grid: {simulations: [10, 100]}
   - vo_planner
+  - {name: dwa, label: dwa_reference, params: {cost: reference}}
+  - nmpc_reference
   - dwa
   - nmpc
 report:
@@ -33,3 +39,9 @@ report:
     - name: crowds
       title: "Crowds"
       planners: [mcts_vo_tree, mcts, vo_planner, dwa, nmpc]
+    - name: crowds_ablation
+      title: "Crowds, VO placements"
+      planners: [mcts_vo_tree, mcts, mcts_vo2, mcts_vo_rollout]
+    - name: crowds_reference
+      title: "Crowds, the authors' baselines"
+      planners: [mcts_vo_tree, dwa_reference, nmpc_reference, dwa, nmpc]

@@ -307,7 +307,7 @@ CheckResult check_expectation(const Expectation& e, const EpisodeRecord& record)
       if (c.robot_moving && *c.robot_moving != a.robot_moving)
         fail(detail::concat("collision.robot_moving: expected ", yes_no(*c.robot_moving), ", got ",
                             yes_no(a.robot_moving)));
-      const bool robot_fault = a.robot_share >= a.obstacle_share;  // as the record's `fault`
+      const bool robot_fault = robot_at_fault(a);
       if (c.robot_fault && *c.robot_fault != robot_fault)
         fail(detail::concat("collision.fault: expected ", *c.robot_fault ? "robot" : "obstacle",
                             ", got ", robot_fault ? "robot" : "obstacle", " (robot_share ",

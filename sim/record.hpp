@@ -39,9 +39,16 @@ struct ContactEvent {
   bool missed_by_step_end = false;  ///< the reference's step-end check would not see it
 };
 
-/// The robot was at fault: its share of the closing speed is at least the
-/// other body's (the record's "fault" field and the collision_at_fault metric).
-inline bool robot_at_fault(const ContactEvent& c) { return c.robot_share >= c.obstacle_share; }
+/// The robot was at fault (the record's "fault" field, the collision_at_fault
+/// metric and `expect: collision.fault`): always for a wall; for an obstacle,
+/// when the robot was closing the gap (robot_share > 0) at least as fast as the
+/// obstacle. A contact nobody closed (both shares 0: a recorded pedestrian that
+/// appears on a standing robot, bodies already touching at the start) is not
+/// the robot's: the tie is broken towards the robot only between two movers.
+inline bool robot_at_fault(const ContactEvent& c) {
+  if (c.kind == BodyKind::wall) return true;
+  return c.robot_share > 0.0 && c.robot_share >= c.obstacle_share;
+}
 
 /// An obstacle's state at one instant.
 struct ObstacleState {

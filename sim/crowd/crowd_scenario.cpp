@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -162,7 +163,7 @@ void read_crowd_generator(const YamlReader& r, const YAML::Node& e, const std::s
 void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::string& field,
                           const std::string& base, Scenario& s) {
   r.check_keys(e, field, {"recorded", "format", "fps", "seconds_per_frame", "start_time", "end_time",
-                          "window_stride", "transform", "crop", "radius", "max_gap", "max_speed",
+                          "window_stride", "start_clearance", "transform", "crop", "radius", "max_gap", "max_speed",
                           "speed_check", "walls_from"});
   RecordedSource src;
   const std::string file = resolve_path(r.text(e["recorded"], field + ".recorded"), base);
@@ -195,7 +196,8 @@ void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::s
   src.start_time = r.real(e, "start_time", field, scene.first_time, -1e9, 1e9);
   src.end_time = r.real(e, "end_time", field, scene.last_time, -1e9, 1e9);
   if (src.end_time <= src.start_time) r.fail(e, field + ".end_time", "must be after start_time");
-  src.window_stride = r.real(e, "window_stride", field, 20.0, 1e-3, 1e9);
+  src.window_stride = r.real(e, "window_stride", field, RecordedSource{}.window_stride, 1e-3, 1e9);
+  src.start_clearance = r.real(e, "start_clearance", field, RecordedSource{}.start_clearance, 0.0, 1e3);
   src.max_gap = r.real(e, "max_gap", field, 2.0, 0.0, 1e6) * scene.annotation_step;
   src.crop = e["crop"].IsDefined() ? read_box(r, e["crop"], field + ".crop") : s.map;
   // Centres stay inside the map: the crop is cut to it.
@@ -229,6 +231,29 @@ void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::s
   }
   s.recorded.push_back(src);
 }
+
+namespace {
+
+/// The window start at or after `nominal` (by whole annotation steps, less
+/// than one stride on) at which every person present is at least
+/// `start_clearance` from the robot's start disc; if none is, the start with
+/// the largest gap (the first of equals).
+double clear_window_start(const Scenario& s, const RecordedSource& src, double nominal) {
+  double best = nominal, best_gap = -std::numeric_limits<double>::infinity();
+  for (int shift = 0; shift * src.annotation_step < src.window_stride; ++shift) {
+    const double t = nominal + shift * src.annotation_step;
+    if (t > src.end_time) break;
+    double gap = std::numeric_limits<double>::infinity();
+    for (const RecordedTrack& tr : *src.tracks)
+      if (const auto p = sample_track(tr, t, src.max_gap, src.crop))
+        gap = std::min(gap, (*p - s.robot.start).norm() - s.robot.radius - src.radius);
+    if (gap >= src.start_clearance) return t;
+    if (gap > best_gap) best = t, best_gap = gap;
+  }
+  return best;
+}
+
+}  // namespace
 
 void resolve_crowd(const Scenario& s, std::uint64_t seed, int& next_id, std::vector<ObstacleSpec>& out) {
   Rng rng(derive_seed(seed, "crowd_placement"));
@@ -288,7 +313,7 @@ void resolve_crowd(const Scenario& s, std::uint64_t seed, int& next_id, std::vec
     const std::uint64_t windows =
         span > 0.0 ? static_cast<std::uint64_t>(std::floor(span / src.window_stride)) + 1 : 1;
     const std::uint64_t k = seed % windows;
-    const double offset = src.start_time + static_cast<double>(k) * src.window_stride;
+    const double offset = clear_window_start(s, src, src.start_time + static_cast<double>(k) * src.window_stride);
     const double end = std::min(offset + duration, src.end_time);
     for (std::size_t i = 0; i < src.tracks->size(); ++i) {
       const RecordedTrack& tr = (*src.tracks)[i];

@@ -108,6 +108,11 @@ struct RecordedSource {
   double start_time = 0.0;       ///< s of the recording: first window start
   double end_time = 0.0;         ///< s: no window ends past this
   double window_stride = 20.0;   ///< s between the window starts seeds select
+  /// m of free gap around the robot's start disc: a window whose start puts
+  /// someone closer moves on by whole annotation steps (less than a stride)
+  /// until nobody is (or to the clearest start), so no episode begins in a
+  /// contact no planner could avoid.
+  double start_clearance = 1.0;
   double max_gap = 0.8;          ///< s
   Bounds crop;
   double radius = 0.3;           ///< m

@@ -35,6 +35,21 @@ std::string error_of(const std::function<void()>& f) {
   return "no error";
 }
 
+TEST(ContactAttribution, TheRobotIsAtFaultOnlyForWallsOrWhenItClosed) {
+  ContactEvent c;
+  c.kind = BodyKind::obstacle;
+  c.robot_share = 0.0, c.obstacle_share = 0.0;  // nobody closed: someone appeared on a standing robot
+  EXPECT_FALSE(robot_at_fault(c));
+  c.robot_share = 0.5, c.obstacle_share = 0.5;  // two movers, equal: the robot
+  EXPECT_TRUE(robot_at_fault(c));
+  c.robot_share = 0.4, c.obstacle_share = 0.6;
+  EXPECT_FALSE(robot_at_fault(c));
+  c.robot_share = 1.0, c.obstacle_share = 0.0;
+  EXPECT_TRUE(robot_at_fault(c));
+  c.kind = BodyKind::wall, c.robot_share = 0.0;  // a wall never moves
+  EXPECT_TRUE(robot_at_fault(c));
+}
+
 TEST(RecordReading, ErrorsNameTheJsonPath) {
   const EpisodeRecord r = short_record();
   ASSERT_GE(r.steps.size(), 2u);

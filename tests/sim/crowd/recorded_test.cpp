@@ -192,6 +192,42 @@ TEST(RecordedEntry, DeclaredSpeedIsCheckedLikeEveryLoaderOrWarnsWithSpeedCheckWa
   std::filesystem::remove_all(dir);
 }
 
+TEST(RecordedEntry, AWindowDoesNotStartWithSomeoneOnTheRobot) {
+  // Person 1 stands on the robot's start [2, 5] for 2 s (annotations every
+  // 0.4 s), then walks off along +y at 1 m/s; person 2 stands far away.
+  const auto dir = std::filesystem::temp_directory_path() / "vomcts_recorded_start_clearance";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "scene.txt");
+    for (int k = 0; k < 40; ++k) {
+      const double y = k <= 5 ? 5.0 : 5.0 + 0.4 * (k - 5);
+      f << row(6 * k, 1, 2.0, std::min(y, 9.5)) << row(6 * k, 2, 8.0, 2.0);
+    }
+  }
+  auto scenario = [&](const std::string& extra) {
+    return parse_scenario("map: {width: 10, height: 10}\nrobot: {start: [2, 5], goal: [9, 5]}\n"
+                          "episode: {dt: 0.4, substeps: 4, max_steps: 10}\n"
+                          "obstacles:\n  - {recorded: scene.txt, fps: 15, window_stride: 8" + extra + "}\n",
+                          "s.yaml", dir.string());
+  };
+  auto person1_at_start = [](const Scenario& s) {
+    for (const ObstacleSpec& o : resolve_obstacles(s, 0))
+      if (o.behaviour.recorded.tracks && (*o.behaviour.recorded.tracks)[o.behaviour.recorded.track].source_id == 1)
+        return std::pair(o.behaviour.recorded.time_offset, o.position);
+    return std::pair(-1.0, Vec2(Vec2::Zero()));
+  };
+  // Clearance 0.9 m: robot disc 0.3 + person 0.3 + 0.9 m = 1.5 m from the
+  // start; the person is 1.6 m up at k = 9 (y = 6.6), 3.6 s into the recording.
+  EXPECT_NEAR(person1_at_start(scenario(", start_clearance: 0.9")).first, 3.6, 1e-9);
+  // The default (RecordedSource::start_clearance) holds at the chosen start.
+  const auto [t, p] = person1_at_start(scenario(""));
+  EXPECT_GT(t, 0.0);
+  EXPECT_GE((p - Vec2(2, 5)).norm() - 0.6, RecordedSource{}.start_clearance);
+  // Clearance 0 still refuses an overlap: the first start where the discs are apart.
+  EXPECT_NEAR(person1_at_start(scenario(", start_clearance: 0")).first, 2.8, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SharedScenes, ScenariosLoadAndSeedsSelectWindows) {
   if (datasets().empty()) GTEST_SKIP() << VOMCTS_SOURCE_DIR << "/../shared/datasets is absent";
   for (const char* name : {"eth", "hotel", "zara01", "zara02", "students03"}) {
