@@ -100,6 +100,7 @@ class PredictedModel {
     body_.assign(n_, 0.0);
     max_speed_.assign(n_, 0.0);
     predicted_reach_ = s.predicted_reach;
+    reach_spread_ = s.reach_spread;
     for (std::size_t i = 0; i < n_; ++i) {
       const ObstacleView& o = *kept[i];
       const VelocityTracker::Estimate e =
@@ -182,22 +183,29 @@ class PredictedModel {
     out.geometry = VoGeometry::endpoint;
     out.inside_stops = false;
   }
-  /// s from now until obstacle i could first touch a robot standing at `q`:
-  /// worst case, the body disc grown by v_max,i per second; predicted, the
-  /// disc moving along the estimate and grown by its spread s_i, the
-  /// smallest t >= 0 with |q - p_i - v_i t| <= b_i + s_i t (infinite when it
-  /// never does). Bodies as Algorithm 1's (r_R + r_i + margin + slack).
-  double time_to_reach(std::size_t i, const Vec2& q) const {
+  /// s from now until obstacle i could first touch a robot that is at `q`
+  /// now and moves at the constant velocity `u` (0: standing): worst case,
+  /// the body disc grown by v_max,i per second closing at v_max,i + |u|;
+  /// predicted, the disc moving along the estimate v_i and grown by its
+  /// spread s_i, the smallest t >= 0 with |q + u t - p_i - v_i t| <= b_i + s_i t
+  /// (infinite when it never does). Bodies as Algorithm 1's (r_R + r_i +
+  /// margin + slack).
+  double time_to_reach(std::size_t i, const Vec2& q, const Vec2& u = Vec2::Zero()) const {
     const double b = body_[i];
     const double wx = q.x() - x_[i], wy = q.y() - y_[i];
     const double w2 = wx * wx + wy * wy;
     if (w2 <= b * b) return 0.0;
     const double w = std::sqrt(w2);
-    if (!predicted_reach_) return max_speed_[i] > 0.0 ? (w - b) / max_speed_[i] : kNever;
-    // (v.v - s^2) t^2 - 2 (w.v + b s) t + (w.w - b^2) = 0, its least root >= 0.
-    const double s = spread_[i];
-    const double qa = vx_[i] * vx_[i] + vy_[i] * vy_[i] - s * s;
-    const double qb = -2.0 * (wx * vx_[i] + wy * vy_[i] + b * s);
+    if (!predicted_reach_) {
+      const double closing = max_speed_[i] + u.norm();
+      return closing > 0.0 ? (w - b) / closing : kNever;
+    }
+    // With r = v_i - u the obstacle's velocity relative to the robot:
+    // (r.r - s^2) t^2 - 2 (w.r + b s) t + (w.w - b^2) = 0, its least root >= 0.
+    const double s = std::max(spread_[i], std::min(reach_spread_, max_speed_[i]));
+    const double rx = vx_[i] - u.x(), ry = vy_[i] - u.y();
+    const double qa = rx * rx + ry * ry - s * s;
+    const double qb = -2.0 * (wx * rx + wy * ry + b * s);
     const double qc = w2 - b * b;  // > 0
     if (std::abs(qa) < 1e-12) return qb < 0.0 ? -qc / qb : kNever;
     const double disc = qb * qb - 4.0 * qa * qc;
@@ -224,6 +232,7 @@ class PredictedModel {
   std::vector<double> x_, y_, hit2_, near2_, vx_, vy_, spread_;
   std::vector<double> body_, max_speed_;  ///< m, Algorithm 1's body radius; m/s
   bool predicted_reach_ = false;
+  double reach_spread_ = 0.0;  ///< m/s, least spread of the time-to-reach discs
   std::vector<Segment> interior_walls_;
   Bounds map_;
   Vec2 goal_ = Vec2::Zero();
@@ -300,9 +309,18 @@ struct MctsVoPlusPlanner::Search {
     out.clear();
     const auto score = [&](const Action& a, bool& usable) {
       usable = a.speed == 0.0 || escape_score(observed, p, a, dt).clearance > 0.0;
-      const Vec2 end = p + a.speed * dt * unit(a.heading);
+      const Vec2 u = a.speed * unit(a.heading);
+      const Vec2 end = p + dt * u;
       double t = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < observed.x.size(); ++i) t = std::min(t, model.time_to_reach(i, end));
+      for (std::size_t i = 0; i < observed.x.size(); ++i) {
+        t = std::min(t, model.time_to_reach(i, end));
+        // The way there as well as the end point: an obstacle crossing the
+        // path within the step (reach_path) reaches the robot at that time.
+        if (s.reach_path && a.speed != 0.0) {
+          const double on_path = model.time_to_reach(i, p, u);
+          if (on_path <= dt) t = std::min(t, on_path);
+        }
+      }
       return t;
     };
     bool usable = true;
@@ -575,33 +593,34 @@ std::vector<ParamSpec> mcts_vo_plus_param_specs() {
   // planner's defaults differ for m and depth (chosen on paper.yaml seeds
   // 100..199), and it has no model_growth (its own moving model replaces it),
   // no time_budget and no vo_fallback (no_safe_rule replaces it).
+  const PlusSettings d;  // every default is PlusSettings' own
   std::vector<ParamSpec> specs;
   for (ParamSpec& p : mcts_param_specs()) {
     if (p.name == "model_growth" || p.name == "time_budget" || p.name == "vo_fallback") continue;
-    if (p.name == "simulations") p.default_value = "50";
-    if (p.name == "depth") p.default_value = "5";
+    if (p.name == "simulations") p.default_value = std::to_string(d.simulations);
+    if (p.name == "depth") p.default_value = std::to_string(d.depth);
     specs.push_back(std::move(p));
   }
   const std::vector<ParamSpec> own = {
-      ParamSpec::integer("velocity_window", 3, 0, 1000,
+      ParamSpec::integer("velocity_window", d.velocity_window, 0, 1000,
                          "idea 1: steps of position history per obstacle id for its velocity "
                          "estimate (0: none, obstacles static in the model)"),
-      ParamSpec::real("uncertainty_speed", 0.05, 0.0, 100.0,
+      ParamSpec::real("uncertainty_speed", d.uncertainty_speed, 0.0, 100.0,
                       "idea 2: m/s, growth of a predicted obstacle disc (capped at its v_max)"),
       ParamSpec::choice("spread", "fixed", {"fixed", "measured"},
                         "idea 1: growth of a predicted disc: uncertainty_speed, or the RMS "
                         "deviation of the obstacle's per-step velocities in the window (>= 2 of them)"),
-      ParamSpec::integer("horizon", 5, 1, 1000,
+      ParamSpec::integer("horizon", d.horizon, 1, 1000,
                          "idea 2: steps over which the prediction moves and grows"),
       ParamSpec::choice("tree_vo", "predicted", {"predicted", "observed"},
                         "idea 2: VO below the root on the predicted world or, as MCTS_VO_TREE, "
                         "on the observed one"),
-      ParamSpec::real("trap_penalty", -20.0, -1e6, 0.0,
+      ParamSpec::real("trap_penalty", d.trap_penalty, -1e6, 0.0,
                       "idea 2: reward added on entering a node the predicted VO leaves nothing safe"),
-      ParamSpec::real("evade_time", 0.0, 0.0, 100.0,
+      ParamSpec::real("evade_time", d.evade_time, 0.0, 100.0,
                       "idea 3: s; > 0 charges threat_weight per simulated step within an "
                       "obstacle's v_max reach of this many seconds"),
-      ParamSpec::real("threat_weight", 0.0, 0.0, 1e6,
+      ParamSpec::real("threat_weight", d.threat_weight, 0.0, 1e6,
                       "idea 3: reward subtracted per simulated step within that reach"),
       ParamSpec::choice("no_safe_rule", "search", {"search", "time_to_reach", "stop"},
                         "idea 3: root with nothing VO-safe: the latest-reached action, every "
@@ -609,6 +628,12 @@ std::vector<ParamSpec> mcts_vo_plus_param_specs() {
       ParamSpec::choice("reach_model", "predicted", {"predicted", "worst_case"},
                         "idea 3: time to reach along the estimate with its spread, or at v_max "
                         "straight at the robot"),
+      ParamSpec::real("reach_spread", d.reach_spread, 0.0, 100.0,
+                      "idea 3: m/s, least growth of the predicted discs the time to reach uses "
+                      "(capped at v_max; 0: the model's spread)"),
+      ParamSpec::boolean("reach_path", d.reach_path,
+                         "idea 3: the time to reach also counts an obstacle crossing the step's "
+                         "path (moving with the robot), not only the end point"),
       ParamSpec::choice("two_step", "predicted", {"predicted", "worst_case", "off"},
                         "idea 3: keep the root's VO-safe actions after which a VO-safe step "
                         "exists (worst case: discs grown by v_max; predicted: at the estimate)"),
@@ -639,6 +664,8 @@ PlusSettings plus_settings_from(const Params& p) {
   s.threat_weight = p.real("threat_weight");
   s.no_safe = no_safe_rule_from_string(p.text("no_safe_rule"));
   s.predicted_reach = p.text("reach_model") == "predicted";
+  s.reach_path = p.boolean("reach_path");
+  s.reach_spread = p.real("reach_spread");
   s.two_step = two_step_from_string(p.text("two_step"));
   s.measured_spread = p.text("spread") == "measured";
   return s;

@@ -62,15 +62,17 @@ struct PlusSettings {
   VoSettings vo;            ///< Algorithm 1 at the root (fallback always stop)
   int velocity_window = 3;  ///< steps of history for the velocity estimate; 0: none (v_i = 0)
   double uncertainty_speed = 0.05;  ///< m/s, growth rate of a predicted disc
-  int horizon = 5;                  ///< steps; the prediction stops changing beyond it
+  int horizon = 3;                  ///< steps; the prediction stops changing beyond it
   bool predicted_tree_vo = true;    ///< tree nodes below the root: VO on the predicted world
   double trap_penalty = -20.0;       ///< reward added on entering a predicted trap (<= 0)
   double evade_time = 0.0;          ///< s; > 0: the worst-case reach horizon of the threat term
   double threat_weight = 0.0;       ///< reward subtracted per simulated step within that reach
   NoSafeRule no_safe = NoSafeRule::search;
-  bool predicted_reach = true;
+  bool predicted_reach = true;   ///< time to reach along the estimate (else at v_max, straight)
+  bool reach_path = true;        ///< the time to reach also checks the step's path, not only its end
+  double reach_spread = 0.15;    ///< m/s, least growth of the time-to-reach discs (0: the model's spread)
   TwoStep two_step = TwoStep::predicted;
-  bool measured_spread = false;  ///< spread from the tracker (else uncertainty_speed)  ///< time to reach along the estimate (else at v_max, straight)
+  bool measured_spread = false;  ///< spread from the tracker (else uncertainty_speed)
 };
 
 /// Reads PlusSettings from parameters declared by mcts_vo_plus_param_specs().
