@@ -24,7 +24,7 @@ trap 'chmod -R u+w "$TMP" 2>/dev/null; rm -rf "$TMP"' EXIT
 HERE="$TMP/cases/tests/hostile"
 mkdir -p "$HERE" && cp -r "$SRC"/. "$HERE"/ && ln -s "$SRC/../../scenarios" "$TMP/cases/scenarios"
 ln -s "$SRC/../../experiments" "$TMP/cases/experiments"
-truncate -s 200M "$HERE/playback/huge_sparse.csv"
+truncate -s 600M "$HERE/playback/huge_sparse.csv"
 W="$TMP/work"
 mkdir -p "$W"
 echo keep >"$W/keep.txt" && chmod 0640 "$W/keep.txt"
