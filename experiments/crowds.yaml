@@ -4,8 +4,9 @@
 # (ETH, HOTEL, ZARA01, ZARA02, UCY students03; ../shared/datasets beside the
 # checkout). MCTS with and without VO at m 10 and 100, the reactive VO planner,
 # both DWAs and both NMPCs (the authors' formulation and vomcts' own).
-# Contact collisions. 50 seeds per cell: 13 planner configurations x 7 scenes
-# x 50 = 4550 episodes (time on one thread: docs/results_crowds.md).
+# Contact collisions. 50 seeds per cell (nmpc_reference 20): 12 planner
+# configurations x 7 scenes x 50 + 7 x 20 = 4340 episodes (time:
+# docs/results_crowds.md).
 #   nice vomcts sweep experiments/crowds.yaml --out runs/crowds --jobs 1 && vomcts report runs/crowds
 name: crowds
 description: paper planners among ORCA, social-force and recorded (ETH/UCY) pedestrians, 50 seeds
@@ -29,7 +30,9 @@ planners:
     grid: {simulations: [10, 100]}
   - vo_planner
   - {name: dwa, label: dwa_reference, params: {cost: reference}}
-  - nmpc_reference
+  # The authors' NMPC (NLopt's global solver) costs ~16 s of planning per
+  # crowd episode, 30x the rest together: 20 seeds here, 50 for the others.
+  - {name: nmpc_reference, seeds: {from: 0, count: 20}}
   - dwa
   - nmpc
 report:
