@@ -71,9 +71,8 @@ std::size_t solve_2d(const std::vector<HalfPlane>& planes, double speed, const V
 /// is the half-plane (n_j - n_i) . v <= b_j - b_i, and lowering i's violation
 /// is maximising v . (-n_i): a 2-D program again.
 void solve_3d(const std::vector<HalfPlane>& planes, std::size_t hard, std::size_t begin,
-              double speed, Vec2& result) {
+              double speed, Vec2& result, std::vector<HalfPlane>& projected) {
   double worst = 0.0;
-  std::vector<HalfPlane> projected;
   for (std::size_t i = begin; i < planes.size(); ++i) {
     if (planes[i].normal.dot(result) - planes[i].offset <= worst) continue;
     projected.assign(planes.begin(), planes.begin() + static_cast<std::ptrdiff_t>(hard));
@@ -92,14 +91,21 @@ void solve_3d(const std::vector<HalfPlane>& planes, std::size_t hard, std::size_
   }
 }
 
+/// Orca::solve with the 3-D program's planes in `scratch` (reused across calls).
+Vec2 solve_lp(const std::vector<HalfPlane>& planes, std::size_t hard, double max_speed,
+              const Vec2& preferred, std::vector<HalfPlane>& scratch) {
+  Vec2 v;
+  const std::size_t fail = solve_2d(planes, max_speed, preferred, false, v);
+  if (fail < planes.size()) solve_3d(planes, fail < hard ? 0 : hard, fail, max_speed, v, scratch);
+  return v;
+}
+
 }  // namespace
 
 Vec2 Orca::solve(const std::vector<HalfPlane>& planes, std::size_t hard, double max_speed,
                  const Vec2& preferred) {
-  Vec2 v;
-  const std::size_t fail = solve_2d(planes, max_speed, preferred, false, v);
-  if (fail < planes.size()) solve_3d(planes, fail < hard ? 0 : hard, fail, max_speed, v);
-  return v;
+  std::vector<HalfPlane> scratch;
+  return solve_lp(planes, hard, max_speed, preferred, scratch);
 }
 
 HalfPlane orca_half_plane(const CrowdBody& a, const CrowdBody& b, double share, double tau,
@@ -182,7 +188,7 @@ void Orca::velocities(const std::vector<CrowdBody>& bodies, const std::vector<st
       const double theirs = b.is_robot ? s.robot_responsibility : b.responsibility;
       planes_.push_back(orca_half_plane(a, b, 1.0 - theirs, s.time_horizon, dt));
     }
-    out[k] = solve(planes_, hard, s.max_speed, preferred[k]);
+    out[k] = solve_lp(planes_, hard, s.max_speed, preferred[k], projected_);
   }
 }
 

@@ -65,6 +65,7 @@ class Orca {
  private:
   std::vector<NeighbourGrid::Hit> hits_;
   std::vector<HalfPlane> planes_;
+  std::vector<HalfPlane> projected_;  ///< the 3-D program's planes
 };
 
 /// The ORCA half-plane that agent `a` gets from body `b` (`share`: the part

@@ -66,8 +66,7 @@ void social_force_advance(const std::vector<CrowdBody>& bodies, const std::vecto
   std::vector<NeighbourGrid::Hit> hits;
   for (std::size_t k = 0; k < n; ++k) {
     const SocialForceSettings& s = settings[k];
-    grid.nearest(bodies[agents[k]].position, std::min(s.neighbor_distance, grid.cell_size()),
-                 kCandidates, agents[k],
+    grid.nearest(bodies[agents[k]].position, s.neighbor_distance, kCandidates, agents[k],
                  [&](std::uint32_t j) { return s.sees_robot || !bodies[j].is_robot; }, hits);
     for (const auto& h : hits) near[k].push_back(h.index);
   }
