@@ -1,0 +1,6 @@
+# expect: start_clearance: 1000000000 is out of range
+map: {width: 10, height: 10}
+robot: {start: [1, 1], goal: [9, 9]}
+episode: {dt: 0.4, substeps: 4, max_steps: 20}
+obstacles:
+  - {recorded: ../recorded/valid.txt, format: obsmat, fps: 15, start_clearance: 1e9}
