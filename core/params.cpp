@@ -9,11 +9,25 @@
 
 namespace vomcts {
 
+namespace {
+
+/// A default's value text: the shortest form that reads back as `v`, with an
+/// exponent where that is shorter ("1e-09"). Value texts are identities, not
+/// text for people: they enter sweep configs (resume) and record headers, so
+/// they must not follow format_number's display choices.
+std::string value_text(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
+}
+
+}  // namespace
+
 ParamSpec ParamSpec::real(std::string name, double def, double lo, double hi, std::string doc) {
   ParamSpec s;
   s.name = std::move(name);
   s.type = ParamType::real;
-  s.default_value = format_real(def);
+  s.default_value = value_text(def);
   s.min = lo;
   s.max = hi;
   s.doc = std::move(doc);
