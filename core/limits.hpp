@@ -34,11 +34,12 @@ inline constexpr long kObstacles = 100'000;
 inline constexpr long kEpisodeSteps = 10'000'000;
 
 // --- Sweeps ---------------------------------------------------------------
-/// Cells (scenarios x planners x grid points x seeds) of one sweep. Planning
-/// holds ~0.8 KB per cell (the cells of a grid point share their Params):
-/// 136 MB at the cap, measured (docs/hardening.md). The paper's two specs
-/// have 1450 and 2900 cells.
-inline constexpr std::size_t kSweepCells = 100'000;
+/// Cells (scenarios x planners x grid points x seeds) of one sweep. A cell
+/// is its key, a few numbers and a pointer to what its entry shares
+/// (sweep::CellGroup): a spec at the cap plans in 500 MiB of address space
+/// (~250 MB RSS; measured in docs/hardening.md, checked by
+/// tests/hostile/run.sh). The paper's two specs have 1450 and 2900 cells.
+inline constexpr std::size_t kSweepCells = 1'000'000;
 /// Seeds: the largest seed value (as episode.seed).
 inline constexpr long kMaxSeed = long{1} << 62;
 

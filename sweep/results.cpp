@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "sim/atomic_file.hpp"
@@ -21,17 +23,18 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
   using nlohmann::json;
   const EpisodeSummary& s = record.summary;
   json row;
+  const CellGroup& g = *cell.group;
   row["key"] = cell.key;
-  row["config"] = cell.config;
-  row["scenario"] = cell.scenario;
-  row["planner"] = cell.planner;
-  row["planner_name"] = cell.planner_name;
-  if (!cell.plugin_file.empty()) {
-    row["plugin"] = cell.plugin_file;
-    row["plugin_hash"] = cell.plugin_hash;
+  row["config"] = cell.config_text();
+  row["scenario"] = g.scenario;
+  row["planner"] = g.planner;
+  row["planner_name"] = g.planner_name;
+  if (!g.plugin_file.empty()) {
+    row["plugin"] = g.plugin_file;
+    row["plugin_hash"] = g.plugin_hash;
   }
-  row["grid"] = cell.grid;
-  row["params"] = cell.params->values();
+  row["grid"] = cell.grid();
+  row["params"] = cell.params().values();
   row["seed"] = cell.seed;
   row["outcome"] = to_string(s.outcome);
   row["steps"] = s.steps;
@@ -126,40 +129,128 @@ std::string row_grid_key(const nlohmann::json& row) {
   return out;
 }
 
-RowsFile parse_rows(const std::string& text, const std::string& name) {
-  RowsFile f;
+namespace {
+
+/// Reads the rows of an episodes.jsonl text or file, line by line, handing
+/// each valid row to `take(row, line)`; returns the valid prefix's length
+/// and whether the last line was torn. One set of rules for every reader.
+class RowLines {
+ public:
+  explicit RowLines(std::string name) : name_(std::move(name)) {}
+
+  /// false when the line was the torn tail (reading stops).
+  template <class Take>
+  bool add(std::string_view text, bool complete, bool last, Take&& take) {
+    ++line_;
+    nlohmann::json row = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+    const bool valid = complete && row.is_object() && row.contains("key") && row["key"].is_string();
+    if (!valid) {
+      if (last) {
+        torn_tail = true;
+        return false;
+      }
+      throw Error(detail::concat(name_, ":", line_,
+                                 ": not a sweep row (a JSON object with a \"key\"); the file is "
+                                 "damaged: move it away or repair that line"));
+    }
+    take(std::move(row), line_);
+    valid_bytes += text.size() + 1;
+    return true;
+  }
+
+  std::uintmax_t valid_bytes = 0;
+  bool torn_tail = false;
+
+ private:
+  std::string name_;
+  int line_ = 0;
+};
+
+template <class Take>
+void read_row_lines(const std::string& text, RowLines& lines, Take&& take) {
   std::size_t begin = 0;
-  int line = 0;
   while (begin < text.size()) {
-    ++line;
     const std::size_t nl = text.find('\n', begin);
     const bool complete = nl != std::string::npos;
     const std::size_t end = complete ? nl : text.size();
     const bool last = !complete || nl + 1 == text.size();
-    nlohmann::json row = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(begin),
-                                               text.begin() + static_cast<std::ptrdiff_t>(end),
-                                               nullptr, false);
-    const bool valid = complete && row.is_object() && row.contains("key") && row["key"].is_string();
-    if (!valid) {
-      if (last) {
-        f.torn_tail = true;
-        break;
+    if (!lines.add(std::string_view(text).substr(begin, end - begin), complete, last, take)) break;
+    begin = end + 1;
+  }
+}
+
+/// false: `path` does not exist (no rows). Streamed in chunks: a complete
+/// line is held back until more bytes show it is not the file's last.
+template <class Take>
+bool read_row_file(const std::string& path, RowLines& lines, Take&& take) {
+  if (!std::filesystem::exists(path)) return false;
+  std::string held;     // the last complete line, not yet handed on
+  bool holding = false;
+  std::string partial;  // bytes after the last newline
+  bool stopped = false;
+  read_file_chunks(path, std::numeric_limits<std::size_t>::max(), [&](std::string_view chunk) {
+    while (!stopped && !chunk.empty()) {
+      if (holding) {  // more bytes follow it: it is not the last line
+        holding = false;
+        stopped = !lines.add(held, true, false, take);
+        if (stopped) return;
       }
-      throw Error(detail::concat(name, ":", line,
-                                 ": not a sweep row (a JSON object with a \"key\"); the file is "
-                                 "damaged: move it away or repair that line"));
+      const std::size_t nl = chunk.find('\n');
+      if (nl == std::string_view::npos) {
+        partial.append(chunk);
+        return;
+      }
+      partial.append(chunk.substr(0, nl));
+      held.swap(partial);
+      partial.clear();
+      holding = true;
+      chunk.remove_prefix(nl + 1);
     }
+  });
+  if (stopped) return true;
+  if (holding && !lines.add(held, true, partial.empty(), take)) return true;
+  if (!partial.empty()) lines.add(partial, false, true, take);
+  return true;
+}
+
+/// Whole rows, read by `read(lines, take)` (a text or a file).
+template <class Read>
+RowsFile collect_rows(const std::string& name, Read&& read) {
+  RowsFile f;
+  RowLines lines(name);
+  read(lines, [&](nlohmann::json&& row, int line) {
     f.rows.push_back(std::move(row));
     f.lines.push_back(line);
-    begin = end + 1;
-    f.valid_bytes = begin;
-  }
+  });
+  f.valid_bytes = lines.valid_bytes;
+  f.torn_tail = lines.torn_tail;
   return f;
 }
 
+}  // namespace
+
+RowsFile parse_rows(const std::string& text, const std::string& name) {
+  return collect_rows(name, [&](RowLines& lines, auto&& take) { read_row_lines(text, lines, take); });
+}
+
 RowsFile read_rows(const std::string& path) {
-  if (!std::filesystem::exists(path)) return {};
-  return parse_rows(read_text_file(path, std::size_t{4} << 30), path);
+  return collect_rows(path, [&](RowLines& lines, auto&& take) { read_row_file(path, lines, take); });
+}
+
+RowIndex read_row_index(const std::string& path) {
+  RowIndex index;
+  RowLines lines(path);
+  read_row_file(path, lines, [&](nlohmann::json&& row, int line) {
+    RowStub stub;
+    stub.key = row["key"].get<std::string>();
+    if (const auto it = row.find("config"); it != row.end() && it->is_string()) stub.config = it->get<std::string>();
+    stub.unfinished = unfinished_row_problem(row);
+    stub.line = line;
+    index.rows.push_back(std::move(stub));
+  });
+  index.valid_bytes = lines.valid_bytes;
+  index.torn_tail = lines.torn_tail;
+  return index;
 }
 
 RowAppender::RowAppender(const std::string& path) : path_(path) {
@@ -171,7 +262,7 @@ RowAppender::RowAppender(const std::string& path) : path_(path) {
                                      "is locked); wait for it or choose another --out"));
   }
   try {
-    existing_ = read_rows(path);
+    existing_ = read_row_index(path);
   } catch (...) {
     ::close(fd_);
     throw;

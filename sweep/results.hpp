@@ -50,8 +50,26 @@ struct RowsFile {
 /// not a JSON object with a "key", is a torn tail (flagged, left out); a bad
 /// line anywhere else throws vomcts::Error naming `name:line`.
 RowsFile parse_rows(const std::string& text, const std::string& name);
-/// Reads `path`; a missing file has no rows.
+/// Reads `path` line by line (the text is never held whole), with the same
+/// rules as parse_rows; a missing file has no rows.
 RowsFile read_rows(const std::string& path);
+
+/// What resume and `--dry-run` need of a row: ~150 bytes instead of the
+/// row's ~10 KB as JSON, so a folder of 10^6 rows resumes in ~0.3 GB.
+struct RowStub {
+  std::string key;
+  std::string config;      ///< "" when the row has none
+  std::string unfinished;  ///< unfinished_row_problem(row): "" for a finished episode's row
+  int line = 0;            ///< 1-based
+};
+
+/// A rows file as stubs: the same lines, torn tail and errors as read_rows.
+struct RowIndex {
+  std::vector<RowStub> rows;
+  std::uintmax_t valid_bytes = 0;
+  bool torn_tail = false;
+};
+RowIndex read_row_index(const std::string& path);
 
 /// Appends rows to episodes.jsonl from any thread. While open it holds an
 /// exclusive lock on the file, so two sweeps never write one folder; opening
@@ -63,8 +81,8 @@ class RowAppender {
   RowAppender(const RowAppender&) = delete;
   RowAppender& operator=(const RowAppender&) = delete;
 
-  /// The rows found on opening (torn tail already removed).
-  const RowsFile& existing() const { return existing_; }
+  /// The rows found on opening, as stubs (torn tail already removed).
+  const RowIndex& existing() const { return existing_; }
   /// Appends one line (one write(2)); throws vomcts::Error on an I/O error.
   void append(const nlohmann::json& row);
   /// Test hook standing in for kill -9 mid-write: writes the first half of
@@ -76,7 +94,7 @@ class RowAppender {
   std::string path_;
   int fd_ = -1;
   std::mutex mutex_;
-  RowsFile existing_;
+  RowIndex existing_;
 };
 
 /// Rows sorted by key, each with the fields that vary between identical runs

@@ -14,6 +14,7 @@
 #include <set>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <thread>
 
 #include "core/error.hpp"
@@ -142,30 +143,26 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
   stats.torn_tail_redone = out.existing().torn_tail;
   // Every cell of the spec, for stale rows: views into the cells (10^6 cells
   // must not cost a second copy of their keys).
-  std::unordered_map<std::string_view, std::string_view> all_keys;
+  std::unordered_map<std::string_view, const Cell*> all_keys;
   all_keys.reserve(sweep.cells.size());
-  for (const Cell& c : sweep.cells) all_keys[c.key] = c.config;
-  std::set<std::string> done;
-  const RowsFile& existing = out.existing();
-  for (std::size_t i = 0; i < existing.rows.size(); ++i) {
-    const nlohmann::json& row = existing.rows[i];
-    const std::string key = row["key"].get<std::string>();
-    const auto it = all_keys.find(key);
+  for (const Cell& c : sweep.cells) all_keys[c.key] = &c;
+  std::unordered_set<std::string_view> done;  // views of the stubs' keys, alive with `out`
+  const RowIndex& existing = out.existing();
+  for (const RowStub& row : existing.rows) {
+    const auto it = all_keys.find(row.key);
     if (it == all_keys.end()) {
       ++stats.stale_rows;
       continue;
     }
-    const std::string config = row.value("config", std::string());
-    VOMCTS_CHECK(config == it->second, options.out_dir, "/", kEpisodesFile, ":", existing.lines[i],
-                 ": cell ", key, " was run with other settings (config ", config,
-                 ", the spec now gives ", it->second,
+    VOMCTS_CHECK(row.config == it->second->config_text(), options.out_dir, "/", kEpisodesFile, ":", row.line,
+                 ": cell ", row.key, " was run with other settings (config ", row.config,
+                 ", the spec now gives ", it->second->config_text(),
                  "): use another --out folder, or remove that folder's episodes.jsonl");
-    const std::string unfinished = unfinished_row_problem(row);
-    VOMCTS_CHECK(unfinished.empty(), options.out_dir, "/", kEpisodesFile, ":", existing.lines[i], ": cell ", key,
-                 " has the right key and config but is not a finished episode's row (", unfinished,
+    VOMCTS_CHECK(row.unfinished.empty(), options.out_dir, "/", kEpisodesFile, ":", row.line, ": cell ", row.key,
+                 " has the right key and config but is not a finished episode's row (", row.unfinished,
                  "): remove that line to rerun the cell");
-    VOMCTS_CHECK(done.insert(key).second, options.out_dir, "/", kEpisodesFile, ":",
-                 existing.lines[i], ": cell ", key, " appears twice");
+    VOMCTS_CHECK(done.insert(row.key).second, options.out_dir, "/", kEpisodesFile, ":", row.line, ": cell ",
+                 row.key, " appears twice");
   }
 
   write_file_atomically((fs::path(options.out_dir) / kSweepInfoFile).string(),
@@ -196,14 +193,16 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
       if (i >= pending.size()) return;
       const Cell& cell = *pending[i];
       try {
-        auto planner = make_planner(cell.planner_name, *cell.params);
+        const CellGroup& g = *cell.group;
+        const Params params = cell.params();
+        auto planner = make_planner(g.planner_name, params);
         RunOptions ro;
-        ro.planner_name = cell.planner_name;
-        ro.planner_params = *cell.params;
+        ro.planner_name = g.planner_name;
+        ro.planner_params = params;
         ro.seed = cell.seed;
-        ro.max_steps = cell.max_steps;
+        ro.max_steps = g.max_steps;
         ro.keep_steps = true;  // per-step planning times go into the row
-        const EpisodeRecord record = run_episode(*cell.world, *planner, ro);
+        const EpisodeRecord record = run_episode(*g.world, *planner, ro);
         std::string record_file;
         if (sweep.keep_records) {
           record_file = record_file_for(cell.key);

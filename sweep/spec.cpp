@@ -100,6 +100,19 @@ std::string expand_seed(const std::string& pattern, std::uint64_t seed) {
   return out + pattern.substr(last);
 }
 
+/// The position of the first element equal to an earlier one, or v.size().
+/// O(n log n) with 8 bytes per element (lists here may have 10^6 entries).
+template <typename T>
+std::size_t first_repeat(const std::vector<T>& v) {
+  std::vector<std::size_t> order(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::size_t first = v.size();
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (v[order[k]] == v[order[k - 1]]) first = std::min(first, order[k]);
+  return first;
+}
+
 /// Reads `seeds:` (a list of integers, or {from, to} inclusive, or {from, count}).
 std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& n,
                                       const std::string& field) {
@@ -130,18 +143,18 @@ std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& n,
     r.fail(n, field, "expected a list of seeds or {from: A, to: B} / {from: A, count: N}");
   }
   if (seeds.empty()) r.fail(n, field, "no seeds");
-  std::set<std::uint64_t> seen;
-  for (std::uint64_t s : seeds)
-    if (!seen.insert(s).second) r.fail(n, field, detail::concat("seed ", s, " listed twice"));
+  if (n.IsSequence())
+    if (const std::size_t i = first_repeat(seeds); i < seeds.size())
+      r.fail(n, field, detail::concat("seed ", seeds[i], " listed twice"));
   return seeds;
 }
 
 struct PlannerEntry {
   PlannerLabel label;
-  YAML::Node node;
+  std::optional<YAML::Node> node;  ///< for messages; dropped with the tree
   std::string field;
   Params params;  ///< defaults plus `params:`
-  std::vector<std::pair<std::string, std::vector<std::string>>> grid;  ///< spec order
+  std::vector<GridAxis> grid;  ///< spec order
   std::vector<std::uint64_t> seeds;
   int max_steps = 0;
 };
@@ -189,7 +202,7 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
       if (!kv.second.IsSequence() || kv.second.size() == 0)
         r.fail(kv.second, f, "expected a non-empty list of values");
       std::vector<std::string> values;
-      std::set<std::string> seen;  // O(n log n): grids of 10^5 values are read in well under a second
+      values.reserve(kv.second.size());
       Params probe = e.params;
       for (std::size_t i = 0; i < kv.second.size(); ++i) {
         const std::string fi = f + "[" + std::to_string(i) + "]";
@@ -201,10 +214,11 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
         } catch (const Error& err) {
           r.fail(kv.second[i], fi, err.what());
         }
-        if (!seen.insert(v).second) r.fail(kv.second[i], fi, "'" + v + "' listed twice");
         values.push_back(v);
       }
-      e.grid.emplace_back(name, std::move(values));
+      if (const std::size_t i = first_repeat(values); i < values.size())
+        r.fail(kv.second[i], f + "[" + std::to_string(i) + "]", "'" + values[i] + "' listed twice");
+      e.grid.push_back({name, std::move(values)});
     }
   }
   e.seeds = m["seeds"].IsDefined() ? read_seeds(r, m["seeds"], field + ".seeds") : default_seeds;
@@ -214,26 +228,14 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
 
 constexpr std::size_t kMaxCells = limits::kSweepCells;
 
-/// Every combination of the grid, last parameter fastest.
-std::vector<std::map<std::string, std::string>> grid_points(const PlannerEntry& e) {
-  std::vector<std::map<std::string, std::string>> points(1);
-  for (const auto& [name, values] : e.grid) {
-    std::vector<std::map<std::string, std::string>> next;
-    for (const auto& p : points)
-      for (const std::string& v : values) {
-        auto q = p;
-        q[name] = v;
-        next.push_back(std::move(q));
-      }
-    points = std::move(next);
+/// The value index of each axis at grid point `point` (last axis fastest).
+std::vector<std::size_t> point_indices(const std::vector<GridAxis>& grid, std::uint64_t point) {
+  std::vector<std::size_t> at(grid.size());
+  for (std::size_t k = grid.size(); k-- > 0;) {
+    at[k] = static_cast<std::size_t>(point % grid[k].values.size());
+    point /= grid[k].values.size();
   }
-  return points;
-}
-
-std::string grid_text(const PlannerEntry& e, const std::map<std::string, std::string>& point) {
-  std::string out;
-  for (const auto& [name, values] : e.grid) out += (out.empty() ? "" : ",") + name + "=" + point.at(name);
-  return out.empty() ? "-" : out;
+  return at;
 }
 
 /// Merges `over` into `base` (maps key by key, anything else replaced).
@@ -297,70 +299,105 @@ struct Variant {
   bool overridden = false;  ///< differs from the scenario file as written
 };
 
+/// A scenario entry's variants: one for every seed, or one per seed (playback).
+struct Variants {
+  std::optional<Variant> every_seed;
+  std::map<std::uint64_t, Variant> by_seed;
+  /// nullptr: the seed's playback file is absent (noted, its cells skipped).
+  const Variant* find(std::uint64_t seed) const {
+    if (every_seed) return &*every_seed;
+    const auto it = by_seed.find(seed);
+    return it == by_seed.end() ? nullptr : &it->second;
+  }
+};
+
 class SpecLoader {
  public:
   SpecLoader(const std::string& name, const std::string& base) : r_(name), name_(name), base_(base) {}
 
-  Sweep load(const YAML::Node& root) {
+  /// `document` is taken: its tree is released once read (see below).
+  Sweep load(std::optional<YAML::Node>& document) {
     Sweep sw;
     sw.path = name_;
-    if (!root.IsDefined() || root.IsNull()) r_.fail(root, "(file)", "empty sweep spec");
-    r_.check_keys(root, "", {"name", "description", "scenarios", "planners", "seeds", "overrides",
-                             "records", "report", "plugins"});
-    read_plugins(root["plugins"], sw.plugins);
-    sw.name = r_.text(root, "name", "", fs::path(name_).stem().string());
-    sw.description = r_.text(root, "description", "", "");
-    sw.keep_records = r_.boolean(root, "records", "", false);
-    const std::vector<std::uint64_t> seeds =
-        read_seeds(r_, r_.required(root, "seeds", ""), "seeds");
-    if (const YAML::Node o = root["overrides"]; o.IsDefined()) {
-      r_.require_map(o, "overrides");
-      global_overrides_ = o;
-    }
-
-    const YAML::Node pl = r_.required(root, "planners", "");
-    if (!pl.IsSequence() || pl.size() == 0) r_.fail(pl, "planners", "expected a non-empty list");
     std::vector<PlannerEntry> planners;
-    std::set<std::string> labels;
-    for (std::size_t j = 0; j < pl.size(); ++j) {
-      planners.push_back(read_planner(r_, pl[j], "planners[" + std::to_string(j) + "]", seeds));
-      if (!labels.insert(planners.back().label.label).second)
-        r_.fail(pl[j], "planners[" + std::to_string(j) + "]",
-                "label '" + planners.back().label.label +
-                    "' used twice (give each entry its own `label:`)");
-    }
-    read_report(root["report"], planners, sw.report);
-    for (PlannerEntry& p : planners) {
-      for (const auto& [name, values] : p.grid) p.label.has_x = p.label.has_x || name == sw.report.x;
-      sw.planners.push_back(p.label);
-    }
-    std::set<std::uint64_t> all_seeds;
-    for (const PlannerEntry& p : planners) all_seeds.insert(p.seeds.begin(), p.seeds.end());
+    std::vector<ScenarioEntry> entries;
+    std::vector<Variants> variants;
+    double total = 0;
+    {
+      const YAML::Node root = *document;
+      if (!root.IsDefined() || root.IsNull()) r_.fail(root, "(file)", "empty sweep spec");
+      r_.check_keys(root, "", {"name", "description", "scenarios", "planners", "seeds", "overrides",
+                               "records", "report", "plugins"});
+      read_plugins(root["plugins"], sw.plugins);
+      sw.name = r_.text(root, "name", "", fs::path(name_).stem().string());
+      sw.description = r_.text(root, "description", "", "");
+      sw.keep_records = r_.boolean(root, "records", "", false);
+      const std::vector<std::uint64_t> seeds =
+          read_seeds(r_, r_.required(root, "seeds", ""), "seeds");
+      if (const YAML::Node o = root["overrides"]; o.IsDefined()) {
+        r_.require_map(o, "overrides");
+        global_overrides_ = o;
+      }
 
-    const YAML::Node sc = r_.required(root, "scenarios", "");
-    if (!sc.IsSequence() || sc.size() == 0) r_.fail(sc, "scenarios", "expected a non-empty list");
-    std::set<std::string> scenario_names;
-    for (std::size_t i = 0; i < sc.size(); ++i) {
-      const std::string field = "scenarios[" + std::to_string(i) + "]";
-      ScenarioEntry entry = read_scenario_entry(sc[i], field);
-      if (!scenario_names.insert(entry.name).second)
-        r_.fail(sc[i], field, "scenario name '" + entry.name + "' used twice (give it a `name:`)");
-      sw.scenario_names.push_back(entry.name);
-      const std::map<std::uint64_t, Variant> variants = build_variants(entry, all_seeds, sw.notes);
-      for (const PlannerEntry& p : planners) add_cells(entry, p, variants, sw.cells);
+      const YAML::Node pl = r_.required(root, "planners", "");
+      if (!pl.IsSequence() || pl.size() == 0) r_.fail(pl, "planners", "expected a non-empty list");
+      std::set<std::string> labels;
+      for (std::size_t j = 0; j < pl.size(); ++j) {
+        planners.push_back(read_planner(r_, pl[j], "planners[" + std::to_string(j) + "]", seeds));
+        if (!labels.insert(planners.back().label.label).second)
+          r_.fail(pl[j], "planners[" + std::to_string(j) + "]",
+                  "label '" + planners.back().label.label +
+                      "' used twice (give each entry its own `label:`)");
+      }
+      read_report(root["report"], planners, sw.report);
+      for (PlannerEntry& p : planners) {
+        for (const GridAxis& axis : p.grid) p.label.has_x = p.label.has_x || axis.name == sw.report.x;
+        sw.planners.push_back(p.label);
+      }
+      const YAML::Node sc = r_.required(root, "scenarios", "");
+      if (!sc.IsSequence() || sc.size() == 0) r_.fail(sc, "scenarios", "expected a non-empty list");
+      // Counted before anything is built: a typo of a few zeros must be an
+      // error naming the entry, not gigabytes of cells.
+      for (std::size_t i = 0; i < sc.size(); ++i)
+        for (const PlannerEntry& p : planners) check_cell_count(p, total);
+
+      std::set<std::string> scenario_names;
+      for (std::size_t i = 0; i < sc.size(); ++i) {
+        const std::string field = "scenarios[" + std::to_string(i) + "]";
+        entries.push_back(read_scenario_entry(sc[i], field));
+        if (!scenario_names.insert(entries.back().name).second)
+          r_.fail(sc[i], field, "scenario name '" + entries.back().name + "' used twice (give it a `name:`)");
+        sw.scenario_names.push_back(entries.back().name);
+      }
+      for (const ScenarioEntry& e : entries) variants.push_back(build_variants(e, planners, sw.notes));
+
     }
+    // Every check that names a place in the file is done: the YAML tree
+    // (~0.3 KB per node, up to kYamlNodes) goes before the cells are built.
+    document.reset();
+    global_overrides_.reset();
+    for (ScenarioEntry& e : entries) e.forget_yaml();
+    for (PlannerEntry& p : planners) p.node.reset();
+    sw.cells.reserve(static_cast<std::size_t>(total));
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      for (const PlannerEntry& p : planners) add_cells(entries[i], p, variants[i], sw.cells);
     return sw;
   }
 
  private:
   struct ScenarioEntry {
-    YAML::Node node;
+    std::optional<YAML::Node> node;  ///< for messages; dropped with the tree
     std::string field;
     std::string name;
     std::string file;       ///< resolved
     std::optional<YAML::Node> overrides;
     std::string playback;   ///< resolved pattern, "" when none
     bool skip_missing = false;
+    /// Drops every handle into the spec's YAML tree (which keeps it alive).
+    void forget_yaml() {
+      node.reset();
+      overrides.reset();
+    }
   };
 
   ScenarioEntry read_scenario_entry(const YAML::Node& n, const std::string& field) {
@@ -417,7 +454,7 @@ class SpecLoader {
       // Point at the override when it alone is wrong (its marks are in this spec).
       for (const std::optional<YAML::Node>& o : {global_overrides_, e.overrides})
         if (o) parse_scenario_node(*o, name_, base_);
-      r_.fail(e.node, e.field,
+      r_.fail(*e.node, e.field,
               std::string("the scenario with the spec's overrides is not valid: ") + err.what());
     }
     s.path = e.file;
@@ -437,28 +474,28 @@ class SpecLoader {
     return v;
   }
 
-  /// Seed -> scenario. Without playback every seed shares one variant (key 0
-  /// stands for all); with playback each seed gets its own obstacle file.
-  std::map<std::uint64_t, Variant> build_variants(const ScenarioEntry& e,
-                                                  const std::set<std::uint64_t>& seeds,
-                                                  std::vector<std::string>& notes) {
-    std::map<std::uint64_t, Variant> out;
+  /// Seed -> scenario. Without playback every seed shares one variant; with
+  /// playback each seed of any planner entry gets its own obstacle file.
+  Variants build_variants(const ScenarioEntry& e, const std::vector<PlannerEntry>& planners,
+                          std::vector<std::string>& notes) {
+    Variants out;
     if (e.playback.empty()) {
-      const Variant v = build_variant(e, nullptr);
-      for (std::uint64_t s : seeds) out[s] = v;
+      out.every_seed = build_variant(e, nullptr);
       return out;
     }
+    std::set<std::uint64_t> seeds;
+    for (const PlannerEntry& p : planners) seeds.insert(p.seeds.begin(), p.seeds.end());
     std::vector<std::uint64_t> missing;
     for (std::uint64_t s : seeds) {
       const std::string file = expand_seed(e.playback, s);
       if (!fs::is_regular_file(file)) {
         if (!e.skip_missing)
-          r_.fail(e.node["playback"], e.field + ".playback",
+          r_.fail((*e.node)["playback"], e.field + ".playback",
                   detail::concat("obstacle file ", file, " (seed ", s, ")", not_a_file(file)));
         missing.push_back(s);
         continue;
       }
-      out[s] = build_variant(e, &file);
+      out.by_seed[s] = build_variant(e, &file);
     }
     if (!missing.empty())
       notes.push_back(detail::concat(
@@ -468,55 +505,92 @@ class SpecLoader {
     return out;
   }
 
-  void add_cells(const ScenarioEntry& e, const PlannerEntry& p,
-                 const std::map<std::uint64_t, Variant>& variants, std::vector<Cell>& cells) {
-    // Counted before anything is built: a typo of a few zeros must be an
-    // error naming the entry, not gigabytes of cells.
+  /// Adds the entry's cells to `total`; fails naming the entry past the cap.
+  void check_cell_count(const PlannerEntry& p, double& total) const {
     double count = static_cast<double>(p.seeds.size());
-    for (const auto& [name, values] : p.grid) count *= static_cast<double>(values.size());
-    if (static_cast<double>(cells.size()) + count > static_cast<double>(kMaxCells))
-      r_.fail(p.node, p.field,
+    for (const GridAxis& axis : p.grid) count *= static_cast<double>(axis.values.size());
+    total += count;
+    if (total > static_cast<double>(kMaxCells))
+      r_.fail(*p.node, p.field,
               detail::concat("the sweep would have more than ", kMaxCells, " cells (this entry: ",
                              count < 1e18 ? std::to_string(static_cast<long long>(count)) : detail::concat(count),
                              " = seeds x grid points); split it into several specs"));
-    cells.reserve(cells.size() + static_cast<std::size_t>(count));
-    for (const auto& point : grid_points(p)) {
-      auto shared = std::make_shared<Params>(p.params);
-      for (const auto& [k, v] : point) shared->set(k, v);
-      const std::shared_ptr<const Params> params = std::move(shared);
-      const std::string prefix = e.name + "/" + p.label.label + "/" + grid_text(p, point) + "/";
+  }
+
+  void add_cells(const ScenarioEntry& e, const PlannerEntry& p, const Variants& variants,
+                 std::vector<Cell>& cells) {
+    const PlannerInfo& info = find_planner(p.label.planner_name);
+    const auto base = std::make_shared<const Params>(p.params);
+    const auto grid = std::make_shared<const std::vector<GridAxis>>(p.grid);
+    // Where each grid axis sits among the planner's parameters (values() order).
+    std::vector<int> axis_of_param;
+    for (const auto& [name, value] : base->values()) {
+      int axis = -1;
+      for (std::size_t k = 0; k < grid->size(); ++k)
+        if ((*grid)[k].name == name) axis = static_cast<int>(k);
+      axis_of_param.push_back(axis);
+    }
+    // Without playback every seed has the one variant: one group per entry.
+    std::map<const Scenario*, std::shared_ptr<const CellGroup>> groups;
+    std::uint64_t points = 1;
+    for (const GridAxis& axis : *grid) points *= axis.values.size();
+    std::vector<std::size_t> at(grid->size(), 0);  // the current point, an odometer
+    for (std::uint64_t point = 0; point < points; ++point) {
+      std::string prefix = e.name + "/" + p.label.label + "/";
+      for (std::size_t k = 0; k < grid->size(); ++k)
+        prefix += (k ? "," : "") + (*grid)[k].name + "=" + (*grid)[k].values[at[k]];
+      prefix += grid->empty() ? "-/" : "/";
       for (std::size_t i = 0; i < p.seeds.size(); ++i) {
-        const auto it = variants.find(p.seeds[i]);
-        if (it == variants.end()) continue;  // playback file absent: noted, skipped
+        const Variant* variant = variants.find(p.seeds[i]);
+        if (!variant) continue;  // playback file absent: noted, skipped
+        std::shared_ptr<const CellGroup>& group = groups[variant->scenario.get()];
+        if (!group) group = make_group(e, p, base, grid, info, *variant);
+        // The config of old sweeps: the scenario's content, the planner, every
+        // parameter (grid values in place) in name order, max_steps, a plugin.
+        Fnv1a64 h;
+        h.add_u64(variant->content_hash);
+        h.add_u64(hash_name(group->planner_name));
+        std::size_t j = 0;
+        for (const auto& [name, value] : base->values()) {
+          const int axis = axis_of_param[j++];
+          h.add_u64(hash_name(name));
+          h.add_u64(hash_name(axis < 0 ? value : (*grid)[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]]));
+        }
+        h.add_i64(group->max_steps);
+        // Only for plugin planners: built-in cells keep the configs of old sweeps.
+        if (!group->plugin_hash.empty()) h.add_u64(hash_name(group->plugin_hash));
         Cell c;
         c.key = prefix + std::to_string(p.seeds[i]);
-        c.scenario = e.name;
-        c.planner = p.label.label;
-        c.planner_name = p.label.planner_name;
-        c.params = params;
-        c.grid = point;
+        c.group = group;
+        c.grid_point = point;
         c.seed = p.seeds[i];
         c.seed_index = static_cast<int>(i);
-        c.max_steps = p.max_steps;
-        c.world = it->second.scenario;
-        c.overridden = it->second.overridden;
-        const PlannerInfo& info = find_planner(c.planner_name);
-        c.plugin_file = info.plugin_file;
-        c.plugin_hash = info.plugin_hash;
-        Fnv1a64 h;
-        h.add_u64(it->second.content_hash);
-        h.add_u64(hash_name(c.planner_name));
-        for (const auto& [k, v] : params->values()) {
-          h.add_u64(hash_name(k));
-          h.add_u64(hash_name(v));
-        }
-        h.add_i64(c.max_steps);
-        // Only for plugin planners: built-in cells keep the configs of old sweeps.
-        if (!c.plugin_hash.empty()) h.add_u64(hash_name(c.plugin_hash));
-        c.config = hash_hex(h.value());
+        c.config = h.value();
         cells.push_back(std::move(c));
       }
+      for (std::size_t k = grid->size(); k-- > 0;) {  // next point, last axis fastest
+        if (++at[k] < (*grid)[k].values.size()) break;
+        at[k] = 0;
+      }
     }
+  }
+
+  static std::shared_ptr<const CellGroup> make_group(const ScenarioEntry& e, const PlannerEntry& p,
+                                                     const std::shared_ptr<const Params>& base,
+                                                     const std::shared_ptr<const std::vector<GridAxis>>& grid,
+                                                     const PlannerInfo& info, const Variant& variant) {
+    auto g = std::make_shared<CellGroup>();
+    g->scenario = e.name;
+    g->planner = p.label.label;
+    g->planner_name = p.label.planner_name;
+    g->base_params = base;
+    g->grid = grid;
+    g->max_steps = p.max_steps;
+    g->world = variant.scenario;
+    g->overridden = variant.overridden;
+    g->plugin_file = info.plugin_file;
+    g->plugin_hash = info.plugin_hash;
+    return g;
   }
 
   /// `plugins:` a list of plugin files, relative to the spec, loaded now.
@@ -567,7 +641,7 @@ class SpecLoader {
                    ReportSpec& rep) {
     std::set<std::string> grid_keys;
     for (const PlannerEntry& p : planners)
-      for (const auto& [name, values] : p.grid) grid_keys.insert(name);
+      for (const GridAxis& axis : p.grid) grid_keys.insert(axis.name);
     const YAML::Node m = n.IsDefined() ? n : YAML::Node(YAML::NodeType::Map);
     if (n.IsDefined()) r_.check_keys(n, "report", {"x", "x_label", "x_log", "figures"});
     rep.x = r_.text(m, "x", "report", grid_keys.size() == 1 ? *grid_keys.begin() : "");
@@ -616,8 +690,10 @@ class SpecLoader {
 
 Sweep parse_sweep(const std::string& yaml_text, const std::string& name_for_errors,
                   const std::string& base_dir) {
-  const YAML::Node root = load_yaml(yaml_text, name_for_errors);
-  return with_yaml_errors(name_for_errors, [&] { return SpecLoader(name_for_errors, base_dir).load(root); });
+  // The only handle to the tree: load() releases it before building cells.
+  std::optional<YAML::Node> document;
+  document.emplace(load_yaml(yaml_text, name_for_errors));
+  return with_yaml_errors(name_for_errors, [&] { return SpecLoader(name_for_errors, base_dir).load(document); });
 }
 
 Sweep load_sweep(const std::string& path) {
@@ -645,16 +721,33 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {static_cast<int>(*i), static_cast<int>(*n)};
 }
 
-std::string rerun_command(const Cell& c) {
-  std::string cmd = "vomcts run " + c.world->path;
-  if (!c.plugin_file.empty()) cmd += " --plugin " + c.plugin_file;
-  cmd += " --planner " + c.planner_name;
-  const Params defaults = default_params(c.planner_name);
-  for (const auto& [k, v] : c.params->values())
+std::map<std::string, std::string> Cell::grid() const {
+  std::map<std::string, std::string> out;
+  const std::vector<GridAxis>& axes = *group->grid;
+  const std::vector<std::size_t> at = point_indices(axes, grid_point);
+  for (std::size_t k = 0; k < axes.size(); ++k) out[axes[k].name] = axes[k].values[at[k]];
+  return out;
+}
+
+Params Cell::params() const {
+  Params p = *group->base_params;
+  for (const auto& [name, value] : grid()) p.set(name, value);
+  return p;
+}
+
+std::string Cell::config_text() const { return hash_hex(config); }
+
+std::string rerun_command(const Cell& cell) {
+  const CellGroup& g = *cell.group;
+  std::string cmd = "vomcts run " + g.world->path;
+  if (!g.plugin_file.empty()) cmd += " --plugin " + g.plugin_file;
+  cmd += " --planner " + g.planner_name;
+  const Params defaults = default_params(g.planner_name);
+  for (const auto& [k, v] : cell.params().values())
     if (defaults.values().at(k) != v) cmd += " --set " + k + "=" + v;
-  cmd += " --seed " + std::to_string(c.seed);
-  if (c.max_steps > 0) cmd += " --max-steps " + std::to_string(c.max_steps);
-  if (c.overridden) cmd += "  (plus the spec's scenario overrides, which this command lacks)";
+  cmd += " --seed " + std::to_string(cell.seed);
+  if (g.max_steps > 0) cmd += " --max-steps " + std::to_string(g.max_steps);
+  if (g.overridden) cmd += "  (plus the spec's scenario overrides, which this command lacks)";
   return cmd;
 }
 

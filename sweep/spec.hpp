@@ -16,24 +16,49 @@
 
 namespace vomcts {
 
-/// One episode of a sweep.
-struct Cell {
-  std::string key;           ///< "scenario/planner/k=v,k=v/seed": unique, stable
+/// One parameter a planner entry's grid sweeps, with its values in spec order.
+struct GridAxis {
+  std::string name;
+  std::vector<std::string> values;
+};
+
+/// What the cells of one planner entry on one scenario share (every seed, or
+/// one seed's playback variant). Held once and pointed to by its cells, so a
+/// cell costs its key and a few numbers whatever the grid's shape: a sweep at
+/// the cap of 10^6 cells plans in ~250 MB (docs/hardening.md, kSweepCells).
+struct CellGroup {
   std::string scenario;      ///< the scenario entry's name
   std::string planner;       ///< the planner entry's label (tables, figures)
   std::string planner_name;  ///< registry name
-  /// Every parameter, defaults filled in; shared by the cells of one grid
-  /// point (a Params copy holds the planner's declarations: ~5 KB).
-  std::shared_ptr<const Params> params;
-  std::map<std::string, std::string> grid;  ///< the values the grid chose for this cell
-  std::uint64_t seed = 0;    ///< episode seed (= the listed seed)
-  int seed_index = 0;        ///< position in its seed list (for scheduling only)
+  /// Defaults plus the entry's fixed `params:` (a Params copy holds the
+  /// planner's declarations: ~5 KB); a cell's grid values go on top.
+  std::shared_ptr<const Params> base_params;
+  /// The grid, spec order, last axis fastest; empty: one grid point.
+  std::shared_ptr<const std::vector<GridAxis>> grid;
   int max_steps = 0;         ///< 0: the scenario's
   std::shared_ptr<const Scenario> world;  ///< scenario with overrides (and playback) applied
-  bool overridden = false;   ///< the spec changed the scenario file's content for this cell
-  std::string config;        ///< 16 hex digits over everything besides the key that decides the result
+  bool overridden = false;   ///< the spec changed the scenario file's content
   std::string plugin_file;   ///< the planner's plugin file, "" for a built-in planner
-  std::string plugin_hash;   ///< its content hash (part of `config`: a changed plugin is not resumed)
+  std::string plugin_hash;   ///< its content hash (part of the config: a changed plugin is not resumed)
+};
+
+/// One episode of a sweep: ~130 bytes with its key.
+struct Cell {
+  std::string key;           ///< "scenario/planner/k=v,k=v/seed": unique, stable
+  std::shared_ptr<const CellGroup> group;  ///< never null
+  std::uint64_t grid_point = 0;  ///< index into the group's grid, last axis fastest
+  std::uint64_t seed = 0;    ///< episode seed (= the listed seed)
+  /// Hash over everything besides the key that decides the result: a row
+  /// whose config differs was made with other settings (resume refuses it).
+  std::uint64_t config = 0;
+  int seed_index = 0;        ///< position in its seed list (for scheduling only)
+
+  /// The values the grid chose for this cell, name -> value text.
+  std::map<std::string, std::string> grid() const;
+  /// Every parameter: the group's base with this cell's grid values set.
+  Params params() const;
+  /// `config` as the 16 hex digits rows carry.
+  std::string config_text() const;
 };
 
 /// A figure set of the report: which planner labels it draws.

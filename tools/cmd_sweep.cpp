@@ -31,14 +31,14 @@ struct SweepArgs {
 
 void print_plan(const Sweep& sweep, const std::vector<const Cell*>& cells, const std::string& out) {
   std::map<std::string, int> per_entry;
-  for (const Cell* c : cells) ++per_entry[c->scenario + " / " + c->planner];
+  for (const Cell* c : cells) ++per_entry[c->group->scenario + " / " + c->group->planner];
   for (const auto& [name, n] : per_entry) std::cout << "  " << name << ": " << n << " cells\n";
   const std::string rows = (std::filesystem::path(out) / kEpisodesFile).string();
   int done = 0;
   std::unordered_set<std::string_view> keys;  // views: no second copy of 10^6 keys
   keys.reserve(cells.size());
   for (const Cell* c : cells) keys.insert(c->key);
-  for (const auto& row : read_rows(rows).rows) done += keys.count(row["key"].get<std::string>()) ? 1 : 0;
+  for (const RowStub& row : read_row_index(rows).rows) done += keys.count(row.key) ? 1 : 0;
   std::cout << sweep.name << ": " << cells.size() << " cells in this shard, " << done
             << " already in " << rows << ", " << cells.size() - done << " to run\n";
 }

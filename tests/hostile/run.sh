@@ -13,7 +13,8 @@
 # Kinds (folder): scenario/ and expect/ (check, run, render, test),
 # spec/ (sweep --dry-run), record/ (replay, export-obstacles: each NAME.json
 # has NAME.expect, one "COMMAND: TEXT" line per command that must refuse it).
-# Output-safety cases are at the end.
+# Output-safety cases follow, then budget/ (specs at the limits that must plan
+# within the memory budget).
 set -u
 VOMCTS=$(realpath "$1")
 SRC=$(cd "$(dirname "$0")" && pwd)
@@ -164,6 +165,30 @@ expect_error "export-obstacles empty --csv" "empty path" "" export-obstacles r.j
 expect_error "export-obstacles --csv hard link" "hard links" "" export-obstacles r.json --csv pair_a
 expect_error "export-obstacles --csv folder" "is a directory" "" export-obstacles r.json --csv fr
 expect_error "export-obstacles --csv missing folder" "no/such" "" export-obstacles r.json --csv no/such/o.csv
+
+# ---- Budgets: the largest specs the limits allow must plan, within 500 MiB --
+# (docs/hardening.md, kSweepCells): 10^6 cells as 1000 seeds x a 10x10x10 grid,
+# and as 10^6 seeds. Address space, not RSS: a stricter measure. Meaningless
+# under a sanitizer's shadow memory, so the sanitized build skips it.
+BUDGET_KB=512000
+expect_plan() {
+  local name=$1 cells=$2
+  shift 2
+  runs=$((runs + 1))
+  (cd "$W" && ulimit -v "$BUDGET_KB" && exec timeout -s KILL 20 "$VOMCTS" "$@") >"$TMP/stdout" 2>"$TMP/stderr"
+  local rc=$?
+  if [ $rc -ne 0 ]; then
+    fail "$name: exit $rc within $BUDGET_KB KB: $(head -c 300 "$TMP/stderr")"
+  elif ! grep -q ": $cells cells in this shard" "$TMP/stdout"; then
+    fail "$name: no '$cells cells' in: $(tail -c 300 "$TMP/stdout")"
+  fi
+}
+if [ "${VOMCTS_HOSTILE_NO_VLIMIT:-0}" != 1 ]; then
+  before=$(snapshot)
+  expect_plan "10^6 cells (grid)" 1000000 sweep "$HERE/budget/cells_at_cap_grid.yaml" --out out --dry-run
+  expect_plan "10^6 cells (seeds)" 1000000 sweep "$HERE/budget/cells_at_cap_seeds.yaml" --out out --dry-run
+  [ "$before" = "$(snapshot)" ] || fail "budget: --dry-run changed the working folder"
+fi
 
 echo "hostile: $runs runs, $failures failures"
 [ "$failures" -eq 0 ]

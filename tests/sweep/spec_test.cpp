@@ -25,19 +25,59 @@ TEST(SweepSpec, ExpandsScenariosPlannersGridsAndSeedsInSpecOrder) {
   EXPECT_EQ(s.cells[3].key, "paper/mcts_vo_tree/simulations=10/3");
   EXPECT_EQ(s.cells[6].key, "paper/mcts/simulations=5/3");
   EXPECT_EQ(s.cells[11].key, "paper/mcts/simulations=10/2");
-  EXPECT_EQ(s.cells[3].params->integer("simulations"), 10);
-  EXPECT_EQ(s.cells[3].grid.at("simulations"), "10");
-  EXPECT_EQ(s.cells[6].max_steps, 60);
-  EXPECT_EQ(s.cells[0].max_steps, 0);
+  EXPECT_EQ(s.cells[3].params().integer("simulations"), 10);
+  EXPECT_EQ(s.cells[3].grid().at("simulations"), "10");
+  EXPECT_EQ(s.cells[6].group->max_steps, 60);
+  EXPECT_EQ(s.cells[0].group->max_steps, 0);
   EXPECT_EQ(s.cells[1].seed, 1u);
   EXPECT_EQ(s.cells[1].seed_index, 1);
   std::set<std::string> keys;
   for (const Cell& c : s.cells) EXPECT_TRUE(keys.insert(c.key).second) << c.key;
   // One scenario object serves every cell of an entry without playback.
-  EXPECT_EQ(s.cells[0].world.get(), s.cells[11].world.get());
+  EXPECT_EQ(s.cells[0].group->world.get(), s.cells[11].group->world.get());
   EXPECT_EQ(s.report.x, "simulations");  // the only grid parameter
   ASSERT_EQ(s.planners.size(), 2u);
   EXPECT_TRUE(s.planners[1].has_x);
+}
+
+// A cell is its key, its grid point's index and its seed; what the entry's
+// cells share is held once (10^6 cells must plan in the memory budget).
+TEST(SweepSpec, CellsShareTheirEntryAndDecodeTheirGridPoint) {
+  const Sweep s = parse("scenarios: [" + paper_scenario() +
+                        "]\nseeds: [7, 8]\nplanners:\n  - name: mcts\n    params: {depth: 4}\n"
+                        "    grid: {simulations: [5, 10, 20], c: [1, 2]}\n");
+  ASSERT_EQ(s.cells.size(), 12u);  // 3 x 2 grid points x 2 seeds, last axis fastest, seeds innermost
+  for (const Cell& c : s.cells) EXPECT_EQ(c.group.get(), s.cells[0].group.get()) << c.key;
+  EXPECT_EQ(s.cells[2].key, "paper/mcts/simulations=5,c=2/7");
+  EXPECT_EQ(s.cells[11].key, "paper/mcts/simulations=20,c=2/8");
+  const std::map<std::string, std::string> point{{"c", "2"}, {"simulations", "20"}};
+  EXPECT_EQ(s.cells[11].grid(), point);
+  const Params p = s.cells[11].params();
+  EXPECT_EQ(p.integer("simulations"), 20);
+  EXPECT_EQ(p.real("c"), 2.0);
+  EXPECT_EQ(p.integer("depth"), 4);  // the entry's fixed params stay under the grid's
+  EXPECT_EQ(s.cells[4].params().integer("simulations"), 10);
+  std::set<std::uint64_t> configs;
+  for (const Cell& c : s.cells) configs.insert(c.config);
+  EXPECT_EQ(configs.size(), 6u);  // one per grid point: seeds share it
+  EXPECT_EQ(s.cells[10].config, s.cells[11].config);
+  EXPECT_EQ(s.cells[0].config_text().size(), 16u);
+}
+
+// Configs decide whether old rows resume, so they must not drift with code
+// that does not change results. These are the configs of rows that
+// `experiments/robots.yaml` wrote (runs of 2026-12-15 before the cells were
+// made compact, and before a display change of numbers moved nmpc's).
+TEST(SweepSpec, ConfigsOfEarlierSweepsStayTheSame) {
+  const Sweep s = parse("scenarios: [" + paper_scenario() +
+                        "]\nseeds: [0]\nplanners:\n  - name: mcts_vo_tree\n    grid: {simulations: [20, 100]}\n"
+                        "  - nmpc\n");
+  ASSERT_EQ(s.cells.size(), 3u);
+  EXPECT_EQ(s.cells[0].key, "paper/mcts_vo_tree/simulations=20/0");
+  EXPECT_EQ(s.cells[0].config_text(), "06eea28ff97211ef");
+  EXPECT_EQ(s.cells[1].config_text(), "4c070d01197cc63e");
+  EXPECT_EQ(s.cells[2].key, "paper/nmpc/-/0");
+  EXPECT_EQ(s.cells[2].config_text(), "cb353516a9a06071");
 }
 
 TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
@@ -55,8 +95,8 @@ TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
   // An override changes the scenario and so the config.
   const Sweep c = parse(test::tiny_spec() + "overrides: {episode: {collision: step_end}}\n");
   EXPECT_NE(a.cells[0].config, c.cells[0].config);
-  EXPECT_EQ(c.cells[0].world->episode.collision, CollisionMode::step_end);
-  EXPECT_EQ(a.cells[0].world->episode.collision, CollisionMode::contact);
+  EXPECT_EQ(c.cells[0].group->world->episode.collision, CollisionMode::step_end);
+  EXPECT_EQ(a.cells[0].group->world->episode.collision, CollisionMode::contact);
 }
 
 TEST(SweepSpec, SeedForms) {
@@ -79,8 +119,8 @@ TEST(SweepSpec, GridIsACartesianProductLastKeyFastest) {
   EXPECT_EQ(s.cells[0].key, "paper/mcts/simulations=10,vo_geometry=endpoint/1");
   EXPECT_EQ(s.cells[1].key, "paper/mcts/simulations=10,vo_geometry=cone/1");
   EXPECT_EQ(s.cells[2].key, "paper/mcts/simulations=20,vo_geometry=endpoint/1");
-  EXPECT_EQ(s.cells[3].params->text("vo_geometry"), "cone");
-  EXPECT_EQ(s.cells[3].params->real("c"), 5.0);  // fixed params apply to every point
+  EXPECT_EQ(s.cells[3].params().text("vo_geometry"), "cone");
+  EXPECT_EQ(s.cells[3].params().real("c"), 5.0);  // fixed params apply to every point
   EXPECT_EQ(s.report.x, "");  // two grid keys: no default x axis
 }
 
@@ -88,15 +128,15 @@ TEST(SweepSpec, ScenarioOverridesMergeIntoTheFile) {
   const Sweep s = parse("scenarios:\n  - file: " + paper_scenario() +
                         "\n    name: lagged\n    overrides: {episode: {sensing_latency: 1}, robot: "
                         "{max_speed: 0.25}}\nseeds: [1]\nplanners: [stop]\n");
-  const Scenario& sc = *s.cells[0].world;
-  EXPECT_EQ(s.cells[0].scenario, "lagged");
+  const Scenario& sc = *s.cells[0].group->world;
+  EXPECT_EQ(s.cells[0].group->scenario, "lagged");
   EXPECT_EQ(sc.episode.sensing_latency, 1);
   EXPECT_DOUBLE_EQ(sc.robot.max_speed, 0.25);
   // Everything the override leaves alone is the file's.
   EXPECT_EQ(sc.groups.size(), 1u);
   EXPECT_EQ(sc.groups[0].count, 40);
   EXPECT_DOUBLE_EQ(sc.robot.min_speed, -0.1);
-  EXPECT_TRUE(s.cells[0].overridden);
+  EXPECT_TRUE(s.cells[0].group->overridden);
 }
 
 TEST(SweepSpec, PlaybackGivesEachSeedItsFileAndSkipsAbsentOnes) {
@@ -109,10 +149,10 @@ TEST(SweepSpec, PlaybackGivesEachSeedItsFileAndSkipsAbsentOnes) {
                            "{episode: {collision: step_end}}\nseeds: [0, 1, 2]\nplanners: [stop]\n";
   const Sweep s = parse_sweep(spec, "spec.yaml", dir.path().string());
   ASSERT_EQ(s.cells.size(), 2u);
-  EXPECT_EQ(s.cells[0].world->obstacles.size(), 1u);
-  EXPECT_EQ(s.cells[1].world->obstacles.size(), 2u);
-  EXPECT_TRUE(s.cells[0].world->groups.empty());  // the file's generated obstacles are replaced
-  EXPECT_EQ(s.cells[0].world->episode.collision, CollisionMode::step_end);
+  EXPECT_EQ(s.cells[0].group->world->obstacles.size(), 1u);
+  EXPECT_EQ(s.cells[1].group->world->obstacles.size(), 2u);
+  EXPECT_TRUE(s.cells[0].group->world->groups.empty());  // the file's generated obstacles are replaced
+  EXPECT_EQ(s.cells[0].group->world->episode.collision, CollisionMode::step_end);
   EXPECT_NE(s.cells[0].config, s.cells[1].config);
   ASSERT_EQ(s.notes.size(), 1u);
   EXPECT_NE(s.notes[0].find("1 of 3 obstacle files not found"), std::string::npos) << s.notes[0];
@@ -153,7 +193,7 @@ TEST(SweepSpec, PlaybackPathIsTheSpecsWhenScenarioAndSpecLiveApartAndTheSpecPath
   }
   std::filesystem::current_path(old_cwd);
   ASSERT_EQ(relative.cells.size(), 1u);
-  EXPECT_EQ(relative.cells[0].world->obstacles.size(), 1u);
+  EXPECT_EQ(relative.cells[0].group->world->obstacles.size(), 1u);
   // The same spec read by its absolute path, from elsewhere, is the same cell:
   // the resume key does not depend on where the user stood.
   const Sweep absolute = parse_sweep(spec, "spec.yaml", dir / "exp");
@@ -172,8 +212,8 @@ TEST(SweepSpec, PlaybackPatternsPadTheSeedAndRefuseMalformedFields) {
   };
   const Sweep s = parse_sweep(spec("a_{seed}.csv", "b_{seed:03}.csv"), "spec.yaml", dir.path().string());
   ASSERT_EQ(s.cells.size(), 2u);
-  EXPECT_EQ(s.cells[0].world->obstacles.size(), 1u);
-  EXPECT_EQ(s.cells[1].world->obstacles.size(), 2u);
+  EXPECT_EQ(s.cells[0].group->world->obstacles.size(), 1u);
+  EXPECT_EQ(s.cells[1].group->world->obstacles.size(), 2u);
   EXPECT_EQ(parse_sweep(spec("a_{seed}.csv", "b_{seed:3}.csv"), "spec.yaml", dir.path().string())
                 .cells.size(),
             2u);
@@ -197,7 +237,7 @@ TEST(SweepSpec, PlaybackPatternsPadTheSeedAndRefuseMalformedFields) {
 
 TEST(SweepSpec, ACellCountOfMillionsIsAnErrorNotAnAllocation) {
   const std::string spec = "scenarios: [" + paper_scenario() +
-                           "]\nseeds: {from: 0, count: 50000}\nplanners:\n  - name: mcts\n    grid: "
+                           "]\nseeds: {from: 0, count: 200000}\nplanners:\n  - name: mcts\n    grid: "
                            "{simulations: [1, 2, 3], c: [1, 2]}\n";
   try {
     parse(spec);
@@ -205,7 +245,7 @@ TEST(SweepSpec, ACellCountOfMillionsIsAnErrorNotAnAllocation) {
   } catch (const Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("spec.yaml:4:5: planners[0]"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("more than 100000 cells"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("more than 1000000 cells"), std::string::npos) << msg;
   }
 }
 
@@ -298,7 +338,7 @@ TEST(SweepSpec, ShippedSpecsLoadAndExpandToThePaperProtocol) {
   EXPECT_EQ(paper.report.x, "simulations");
   EXPECT_EQ(paper.report.figures.size(), 3u);
   std::set<std::string> planners;
-  for (const Cell& c : paper.cells) planners.insert(c.planner_name);
+  for (const Cell& c : paper.cells) planners.insert(c.group->planner_name);
   for (const char* p : {"mcts", "mcts_vo_tree", "mcts_vo_rollout", "mcts_vo2", "vo_planner", "dwa",
                         "nmpc", "nmpc_reference"})
     EXPECT_TRUE(planners.count(p)) << p;
@@ -311,7 +351,7 @@ TEST(SweepSpec, ShippedSpecsLoadAndExpandToThePaperProtocol) {
   if (std::filesystem::exists(std::string(VOMCTS_SOURCE_DIR) + "/../shared/paper/obstacles/obs_49.csv")) {
     EXPECT_EQ(playback.cells.size(), 2u * 29u * 50u);
     EXPECT_TRUE(playback.notes.empty());
-    EXPECT_EQ(playback.cells[0].world->episode.collision, CollisionMode::step_end);
+    EXPECT_EQ(playback.cells[0].group->world->episode.collision, CollisionMode::step_end);
   } else {
     EXPECT_TRUE(playback.cells.empty());
     ASSERT_EQ(playback.notes.size(), 2u);
