@@ -743,7 +743,8 @@ std::string rerun_command(const Cell& cell) {
   if (!g.plugin_file.empty()) cmd += " --plugin " + g.plugin_file;
   cmd += " --planner " + g.planner_name;
   const Params defaults = default_params(g.planner_name);
-  for (const auto& [k, v] : cell.params().values())
+  const Params params = cell.params();  // named: a range over a temporary's member would dangle
+  for (const auto& [k, v] : params.values())
     if (defaults.values().at(k) != v) cmd += " --set " + k + "=" + v;
   cmd += " --seed " + std::to_string(cell.seed);
   if (g.max_steps > 0) cmd += " --max-steps " + std::to_string(g.max_steps);

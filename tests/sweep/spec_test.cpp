@@ -80,6 +80,21 @@ TEST(SweepSpec, ConfigsOfEarlierSweepsStayTheSame) {
   EXPECT_EQ(s.cells[2].config_text(), "cb353516a9a06071");
 }
 
+// The command an error message offers must rerun exactly the failed cell.
+TEST(SweepSpec, RerunCommandNamesEverySettingOfTheCell) {
+  const Sweep s = parse("scenarios: [" + paper_scenario() +
+                        "]\nseeds: [3]\nplanners:\n  - name: mcts\n    params: {c: 5}\n"
+                        "    grid: {simulations: [5, 10]}\n    max_steps: 60\n");
+  ASSERT_EQ(s.cells.size(), 2u);
+  const std::string cmd = rerun_command(s.cells[1]);
+  for (const std::string part : {"vomcts run " + paper_scenario() + " --planner mcts", std::string(" --set c=5"),
+                                 std::string(" --set simulations=10"), std::string(" --seed 3"),
+                                 std::string(" --max-steps 60")})
+    EXPECT_NE(cmd.find(part), std::string::npos) << part << " in " << cmd;
+  EXPECT_EQ(cmd.find("simulations=5"), std::string::npos) << cmd;
+  EXPECT_EQ(cmd.find("--set depth"), std::string::npos) << cmd;  // defaults are not repeated
+}
+
 TEST(SweepSpec, ConfigChangesWithWhatDecidesTheResultOnly) {
   const Sweep a = parse(test::tiny_spec());
   const Sweep b = parse(test::tiny_spec());
