@@ -153,8 +153,10 @@ struct PlannerEntry {
   PlannerLabel label;
   std::optional<YAML::Node> node;  ///< for messages; dropped with the tree
   std::string field;
-  Params params;  ///< defaults plus `params:`
-  std::vector<GridAxis> grid;  ///< spec order
+  /// Defaults plus `params:`, and the grid (spec order): one copy per entry,
+  /// shared by its cell groups on every scenario.
+  std::shared_ptr<const Params> params;
+  std::shared_ptr<const std::vector<GridAxis>> grid;
   std::vector<std::uint64_t> seeds;
   int max_steps = 0;
 };
@@ -172,8 +174,10 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
   }
   const YAML::Node at_name = n.IsScalar() ? n : n["name"];
   const YAML::Node m = n.IsMap() ? n : YAML::Node(YAML::NodeType::Map);
+  Params params;
+  std::vector<GridAxis> grid;
   try {
-    e.params = default_params(e.label.planner_name);
+    params = default_params(e.label.planner_name);
   } catch (const Error& err) {
     r.fail(at_name, field + ".name", err.what());
   }
@@ -186,7 +190,7 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
     for (const auto& kv : p) {
       const std::string f = field + ".params." + kv.first.Scalar();
       try {
-        e.params.set(kv.first.Scalar(), r.text(kv.second, f));
+        params.set(kv.first.Scalar(), r.text(kv.second, f));
       } catch (const Error& err) {
         r.fail(kv.second, f, err.what());
       }
@@ -203,7 +207,7 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
         r.fail(kv.second, f, "expected a non-empty list of values");
       std::vector<std::string> values;
       values.reserve(kv.second.size());
-      Params probe = e.params;
+      Params probe = params;
       for (std::size_t i = 0; i < kv.second.size(); ++i) {
         const std::string fi = f + "[" + std::to_string(i) + "]";
         const std::string v = r.text(kv.second[i], fi);
@@ -218,9 +222,11 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
       }
       if (const std::size_t i = first_repeat(values); i < values.size())
         r.fail(kv.second[i], f + "[" + std::to_string(i) + "]", "'" + values[i] + "' listed twice");
-      e.grid.push_back({name, std::move(values)});
+      grid.push_back({name, std::move(values)});
     }
   }
+  e.params = std::make_shared<const Params>(std::move(params));
+  e.grid = std::make_shared<const std::vector<GridAxis>>(std::move(grid));
   e.seeds = m["seeds"].IsDefined() ? read_seeds(r, m["seeds"], field + ".seeds") : default_seeds;
   e.max_steps = static_cast<int>(r.integer(m, "max_steps", field, 0, 0, limits::kEpisodeSteps));
   return e;
@@ -351,7 +357,7 @@ class SpecLoader {
       }
       read_report(root["report"], planners, sw.report);
       for (PlannerEntry& p : planners) {
-        for (const GridAxis& axis : p.grid) p.label.has_x = p.label.has_x || axis.name == sw.report.x;
+        for (const GridAxis& axis : *p.grid) p.label.has_x = p.label.has_x || axis.name == sw.report.x;
         sw.planners.push_back(p.label);
       }
       const YAML::Node sc = r_.required(root, "scenarios", "");
@@ -373,7 +379,7 @@ class SpecLoader {
 
     }
     // Every check that names a place in the file is done: the YAML tree
-    // (~0.3 KB per node, up to kYamlNodes) goes before the cells are built.
+    // (~0.5 KB per node, up to kYamlNodes) goes before the cells are built.
     document.reset();
     global_overrides_.reset();
     for (ScenarioEntry& e : entries) e.forget_yaml();
@@ -508,7 +514,7 @@ class SpecLoader {
   /// Adds the entry's cells to `total`; fails naming the entry past the cap.
   void check_cell_count(const PlannerEntry& p, double& total) const {
     double count = static_cast<double>(p.seeds.size());
-    for (const GridAxis& axis : p.grid) count *= static_cast<double>(axis.values.size());
+    for (const GridAxis& axis : *p.grid) count *= static_cast<double>(axis.values.size());
     total += count;
     if (total > static_cast<double>(kMaxCells))
       r_.fail(*p.node, p.field,
@@ -520,8 +526,8 @@ class SpecLoader {
   void add_cells(const ScenarioEntry& e, const PlannerEntry& p, const Variants& variants,
                  std::vector<Cell>& cells) {
     const PlannerInfo& info = find_planner(p.label.planner_name);
-    const auto base = std::make_shared<const Params>(p.params);
-    const auto grid = std::make_shared<const std::vector<GridAxis>>(p.grid);
+    const std::shared_ptr<const Params>& base = p.params;
+    const std::shared_ptr<const std::vector<GridAxis>>& grid = p.grid;
     // Where each grid axis sits among the planner's parameters (values() order).
     std::vector<int> axis_of_param;
     for (const auto& [name, value] : base->values()) {
@@ -540,32 +546,38 @@ class SpecLoader {
       for (std::size_t k = 0; k < grid->size(); ++k)
         prefix += (k ? "," : "") + (*grid)[k].name + "=" + (*grid)[k].values[at[k]];
       prefix += grid->empty() ? "-/" : "/";
+      const Variant* config_of = nullptr;  // the variant `config` was computed for
+      std::uint64_t config = 0;
       for (std::size_t i = 0; i < p.seeds.size(); ++i) {
         const Variant* variant = variants.find(p.seeds[i]);
         if (!variant) continue;  // playback file absent: noted, skipped
         std::shared_ptr<const CellGroup>& group = groups[variant->scenario.get()];
         if (!group) group = make_group(e, p, base, grid, info, *variant);
-        // The config of old sweeps: the scenario's content, the planner, every
-        // parameter (grid values in place) in name order, max_steps, a plugin.
-        Fnv1a64 h;
-        h.add_u64(variant->content_hash);
-        h.add_u64(hash_name(group->planner_name));
-        std::size_t j = 0;
-        for (const auto& [name, value] : base->values()) {
-          const int axis = axis_of_param[j++];
-          h.add_u64(hash_name(name));
-          h.add_u64(hash_name(axis < 0 ? value : (*grid)[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]]));
+        if (variant != config_of) {  // once per grid point, unless playback varies it by seed
+          config_of = variant;
+          // The config of old sweeps: the scenario's content, the planner, every
+          // parameter (grid values in place) in name order, max_steps, a plugin.
+          Fnv1a64 h;
+          h.add_u64(variant->content_hash);
+          h.add_u64(hash_name(group->planner_name));
+          std::size_t j = 0;
+          for (const auto& [name, value] : base->values()) {
+            const int axis = axis_of_param[j++];
+            h.add_u64(hash_name(name));
+            h.add_u64(hash_name(axis < 0 ? value : (*grid)[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]]));
+          }
+          h.add_i64(group->max_steps);
+          // Only for plugin planners: built-in cells keep the configs of old sweeps.
+          if (!group->plugin_hash.empty()) h.add_u64(hash_name(group->plugin_hash));
+          config = h.value();
         }
-        h.add_i64(group->max_steps);
-        // Only for plugin planners: built-in cells keep the configs of old sweeps.
-        if (!group->plugin_hash.empty()) h.add_u64(hash_name(group->plugin_hash));
         Cell c;
         c.key = prefix + std::to_string(p.seeds[i]);
         c.group = group;
         c.grid_point = point;
         c.seed = p.seeds[i];
         c.seed_index = static_cast<int>(i);
-        c.config = h.value();
+        c.config = config;
         cells.push_back(std::move(c));
       }
       for (std::size_t k = grid->size(); k-- > 0;) {  // next point, last axis fastest
@@ -641,7 +653,7 @@ class SpecLoader {
                    ReportSpec& rep) {
     std::set<std::string> grid_keys;
     for (const PlannerEntry& p : planners)
-      for (const GridAxis& axis : p.grid) grid_keys.insert(axis.name);
+      for (const GridAxis& axis : *p.grid) grid_keys.insert(axis.name);
     const YAML::Node m = n.IsDefined() ? n : YAML::Node(YAML::NodeType::Map);
     if (n.IsDefined()) r_.check_keys(n, "report", {"x", "x_label", "x_log", "figures"});
     rep.x = r_.text(m, "x", "report", grid_keys.size() == 1 ? *grid_keys.begin() : "");
