@@ -40,6 +40,10 @@ inline constexpr long kEpisodeSteps = 10'000'000;
 /// (~250 MB RSS; measured in docs/hardening.md, checked by
 /// tests/hostile/run.sh). The paper's two specs have 1450 and 2900 cells.
 inline constexpr std::size_t kSweepCells = 1'000'000;
+/// Bytes of one row (line) of a sweep's episodes.jsonl. Rows are streamed,
+/// so this bounds what one line may hold: the planning times of 10^7 steps
+/// (kEpisodeSteps) take ~90 MB.
+inline constexpr std::size_t kSweepRowBytes = std::size_t{256} << 20;
 /// Seeds: the largest seed value (as episode.seed).
 inline constexpr long kMaxSeed = long{1} << 62;
 

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "sim/atomic_file.hpp"
 
 namespace vomcts {
@@ -138,9 +139,16 @@ class RowLines {
  public:
   explicit RowLines(std::string name) : name_(std::move(name)) {}
 
+  /// Refuses the next line once it is longer than a row may be.
+  void check_length(std::size_t bytes) const {
+    VOMCTS_CHECK(bytes <= limits::kSweepRowBytes, name_, ":", line_ + 1, ": a row longer than ",
+                 limits::kSweepRowBytes, " bytes: the file is damaged (or not a sweep's rows)");
+  }
+
   /// false when the line was the torn tail (reading stops).
   template <class Take>
   bool add(std::string_view text, bool complete, bool last, Take&& take) {
+    check_length(text.size());
     ++line_;
     nlohmann::json row = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
     const bool valid = complete && row.is_object() && row.contains("key") && row["key"].is_string();
@@ -196,6 +204,7 @@ bool read_row_file(const std::string& path, RowLines& lines, Take&& take) {
         if (stopped) return;
       }
       const std::size_t nl = chunk.find('\n');
+      lines.check_length(partial.size() + std::min(nl, chunk.size()));  // before holding it
       if (nl == std::string_view::npos) {
         partial.append(chunk);
         return;

@@ -157,6 +157,28 @@ expect_error "report bad row" "badrun/episodes.jsonl: row 1 (s/p/-/1): unknown o
   report --no-figures badrun
 expect_error "compare bad row" "badrun/episodes.jsonl: row 1 (s/p/-/1): expected" "" \
   compare badrun --baseline p --against q
+# Rows a sweep resumes from (streamed, sweep/results.cpp): a damaged line, a
+# folder in the file's place, a line past kSweepRowBytes (sparse: no disk),
+# a row made with other settings. Resume and --dry-run both refuse, naming the
+# file and line, and change nothing (not even a torn tail is cut).
+ROWS_SPEC="$TMP/rows_spec.yaml"
+printf 'seeds: [0, 1]\nplanners: [stop]\nscenarios: [%s]\n' "$(realpath "$HERE/../../scenarios/static.yaml")" >"$ROWS_SPEC"
+mkdir -p "$W/rows_damaged" "$W/rows_folder/episodes.jsonl" "$W/rows_long" "$W/rows_other"
+printf '{"key":"a"}\nnot json\n{"key":"b"}\n' >"$W/rows_damaged/episodes.jsonl"
+truncate -s 300M "$W/rows_long/episodes.jsonl"
+printf '{"key":"static/stop/-/0","config":"0000000000000000"}\n' >"$W/rows_other/episodes.jsonl"
+for dry in --dry-run --no-progress; do
+  expect_error "rows: damaged line ($dry)" "rows_damaged/episodes.jsonl:2: not a sweep row" "" \
+    sweep "$ROWS_SPEC" --out rows_damaged "$dry"
+  expect_error "rows: line too long ($dry)" "rows_long/episodes.jsonl:1: a row longer than 268435456 bytes" "" \
+    sweep "$ROWS_SPEC" --out rows_long "$dry"
+done
+expect_error "rows: a folder (--dry-run)" "rows_folder/episodes.jsonl: is a directory" "" \
+  sweep "$ROWS_SPEC" --out rows_folder --dry-run
+expect_error "rows: a folder" "rows_folder/episodes.jsonl: cannot open for appending" "" \
+  sweep "$ROWS_SPEC" --out rows_folder --no-progress
+expect_error "rows: other settings" "rows_other/episodes.jsonl:1: cell static/stop/-/0 was run with other settings" "" \
+  sweep "$ROWS_SPEC" --out rows_other --no-progress
 # export-obstacles: the one output guard (the record is an input; empty, hard-linked, folder, missing folder).
 for out in r.json ./r.json; do
   expect_error "export-obstacles --csv input" "is the input" "--csv " export-obstacles r.json --csv "$out"
