@@ -34,7 +34,7 @@
 namespace vomcts {
 
 /// Bumped whenever a struct crossing the plugin boundary changes.
-inline constexpr std::uint32_t kPluginAbiVersion = 3;
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 namespace detail {
 constexpr std::uint64_t abi_mix(std::uint64_t h, std::uint64_t v) {

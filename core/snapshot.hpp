@@ -54,6 +54,9 @@ struct ProblemSpec {
 struct Snapshot {
   const ProblemSpec* problem = nullptr;  ///< never null in a snapshot handed to a planner
   int step = 0;                          ///< macro-step index, from 0
+  /// The episode's seed (`vomcts run --seed`): what names the episode, for a
+  /// planner that derives streams of its own or reports it (Python planners).
+  std::uint64_t episode_seed = 0;
   RobotState robot;
   std::vector<ObstacleView> obstacles;   ///< the obstacles present now
 

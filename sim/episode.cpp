@@ -134,9 +134,18 @@ const ProblemSpec& Episode::problem() const { return world_->problem(); }
 
 Snapshot Episode::snapshot() const { return world_->snapshot(); }
 
-Rng Episode::planner_rng() const {
-  return Rng(derive_seed(options_.seed, "planner", static_cast<std::uint64_t>(steps())));
+Rng planner_stream(std::uint64_t episode_seed, int step) {
+  return Rng(derive_seed(episode_seed, "planner", static_cast<std::uint64_t>(step)));
 }
+
+PlanResult plan_episode_step(Planner& planner, const Snapshot& snapshot, std::vector<std::string>& warnings,
+                             double* planning_time) {
+  if (snapshot.step == 0) planner.reset();
+  Rng rng = planner_stream(snapshot.episode_seed, snapshot.step);
+  return guarded_plan(planner, snapshot, rng, warnings, planning_time);
+}
+
+Rng Episode::planner_rng() const { return planner_stream(options_.seed, steps()); }
 
 void Episode::settle_summary() {
   EpisodeSummary& sum = record_.summary;
@@ -145,26 +154,29 @@ void Episode::settle_summary() {
   sum.metrics = metrics_.finish(sum);
 }
 
-void Episode::check_supports(const Planner& planner, const std::string& planner_name) const {
-  const Kinematics model = problem().robot_limits.model;
+void check_planner_supports(const Planner& planner, const std::string& planner_name, Kinematics model,
+                            const std::string& where) {
   if (planner.supports(model)) return;
   std::string supported;
   for (const Kinematics k : {Kinematics::heading_jump, Kinematics::unicycle, Kinematics::diff_drive})
     if (planner.supports(k)) supported += (supported.empty() ? "" : ", ") + std::string(to_string(k));
-  const std::string& path = record_.scenario_file;
   throw Error(detail::concat("planner '", planner_name, "' does not support robot.kinematics ",
-                             to_string(model), " (", path.empty() ? "scenario" : path,
+                             to_string(model), " (", where.empty() ? "scenario" : where,
                              "); it supports: ", supported.empty() ? "none" : supported));
 }
 
-const StepRecord& Episode::step(Planner& planner) {
+void Episode::check_supports(const Planner& planner, const std::string& planner_name) const {
+  check_planner_supports(planner, planner_name, problem().robot_limits.model, record_.scenario_file);
+}
+
+const StepRecord& Episode::step(Planner& planner, const std::string& planner_name) {
   VOMCTS_CHECK(!done(), "episode: step after the episode ended (", steps(), " steps, outcome ",
                to_string(record_.summary.outcome), ")");
   const Snapshot snap = world_->snapshot();
-  Rng rng = planner_rng();
+  if (snap.step == 0) check_supports(planner, planner_name.empty() ? planner.name() : planner_name);
   std::vector<std::string> warnings;
   double planning_time = 0.0;
-  PlanResult plan = guarded_plan(planner, snap, rng, warnings, &planning_time);
+  PlanResult plan = plan_episode_step(planner, snap, warnings, &planning_time);
   return step(std::move(plan), std::move(warnings), planning_time);
 }
 
@@ -241,9 +253,7 @@ EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunO
   RunOptions named = options;
   if (named.planner_name.empty()) named.planner_name = planner.name();
   Episode episode(scenario, named);
-  episode.check_supports(planner, named.planner_name);
-  planner.reset();
-  while (!episode.done()) episode.step(planner);
+  while (!episode.done()) episode.step(planner, named.planner_name);
   return episode.take_record();
 }
 

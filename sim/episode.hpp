@@ -48,8 +48,7 @@ class Episode {
   const ProblemSpec& problem() const;
   /// What the planner sees at the current step.
   Snapshot snapshot() const;
-  /// The stream the planner draws from at the current step: derived from
-  /// (episode seed, "planner", step).
+  /// The stream the planner draws from at the current step (planner_stream).
   Rng planner_rng() const;
   /// Steps taken so far.
   int steps() const { return record_.summary.steps; }
@@ -64,9 +63,11 @@ class Episode {
   /// Throws vomcts::Error naming the supported models unless `planner`
   /// supports the scenario's robot model.
   void check_supports(const Planner& planner, const std::string& planner_name) const;
-  /// One step of the loop with `planner`: guarded_plan() on the snapshot and
-  /// the step's stream, then step().
-  const StepRecord& step(Planner& planner);
+  /// One step of the loop with `planner`: plan_episode_step() on the
+  /// snapshot (at step 0 this checks the planner supports the robot model and
+  /// resets it), then step(). The episode owns the planner's life: callers
+  /// never reset it or derive its stream themselves.
+  const StepRecord& step(Planner& planner, const std::string& planner_name = "");
   /// One step with a decision taken elsewhere: `plan` is applied by the
   /// world (which clamps or refuses it), `warnings` and `planning_time` (s)
   /// go into the step record. Returns the step (valid until the next step).
@@ -100,13 +101,31 @@ class Episode {
   StepRecord last_step_;  ///< the last step when steps are not kept
 };
 
-/// Runs one episode of `scenario` with `planner` (reset() first).
+/// Runs one episode of `scenario` with `planner` (Episode::step resets it at step 0).
 EpisodeRecord run_episode(const Scenario& scenario, Planner& planner, const RunOptions& options);
 
 /// A record with no steps: the scenario's initial state for `seed` (for drawing).
 EpisodeRecord initial_record(const Scenario& scenario, std::uint64_t seed);
 
 // action_is_finite(): core/kinematics.hpp.
+
+/// The stream a planner draws from at step `step` of the episode with seed
+/// `episode_seed`: derive_seed(episode_seed, "planner", step). Written once,
+/// for the episode loop and for a loop driven from outside (Python).
+Rng planner_stream(std::uint64_t episode_seed, int step);
+
+/// Throws vomcts::Error naming the models `planner` supports unless it
+/// supports `model`; `where` names the scenario ("" : "scenario").
+void check_planner_supports(const Planner& planner, const std::string& planner_name, Kinematics model,
+                            const std::string& where);
+
+/// One decision by the episode's rules, the one place they are written: at
+/// step 0 the planner is reset; it draws from planner_stream(snapshot's
+/// episode seed, its step); the call goes through guarded_plan(). The episode
+/// loop and Python's make_planner(...).plan both call this, so a loop driven
+/// from outside makes the decisions `vomcts run` makes.
+PlanResult plan_episode_step(Planner& planner, const Snapshot& snapshot, std::vector<std::string>& warnings,
+                             double* planning_time);
 
 /// One planner call with the numerical guards of the episode loop, each a
 /// warning appended to `warnings`: a snapshot with a non-finite value skips the

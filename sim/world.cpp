@@ -559,6 +559,7 @@ Snapshot World::snapshot() const {
   Snapshot s;
   s.problem = &impl_->problem;
   s.step = impl_->step;
+  s.episode_seed = impl_->seed;
   s.robot = impl_->robot;
   const int lag = impl_->scenario.episode.sensing_latency;
   s.obstacles = impl_->seen[static_cast<std::size_t>(std::max(0, impl_->step - lag) - impl_->seen_first)];

@@ -12,7 +12,9 @@
 #include "planners/registry.hpp"
 #include "plugin/loader.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/planner_choice.hpp"
 #include "sim/record.hpp"
+#include "sim/scenario_override.hpp"
 #include "core/limits.hpp"
 #include "sim/yaml_reader.hpp"
 #include "sweep/figures.hpp"
@@ -157,6 +159,9 @@ struct PlannerEntry {
   /// shared by its cell groups on every scenario.
   std::shared_ptr<const Params> params;
   std::shared_ptr<const std::vector<GridAxis>> grid;
+  /// The entry's `params:` as "name=value", spec order: a scenario whose
+  /// `planner:` block names this planner gets them over its block's values.
+  std::vector<std::string> assignments;
   std::vector<std::uint64_t> seeds;
   int max_steps = 0;
 };
@@ -191,6 +196,7 @@ PlannerEntry read_planner(const YamlReader& r, const YAML::Node& n, const std::s
       const std::string f = field + ".params." + kv.first.Scalar();
       try {
         params.set(kv.first.Scalar(), r.text(kv.second, f));
+        e.assignments.push_back(kv.first.Scalar() + "=" + r.text(kv.second, f));
       } catch (const Error& err) {
         r.fail(kv.second, f, err.what());
       }
@@ -244,35 +250,6 @@ std::vector<std::size_t> point_indices(const std::vector<GridAxis>& grid, std::u
   return at;
 }
 
-/// Merges `over` into `base` (maps key by key, anything else replaced).
-/// Nodes of `over` are shared, never changed: recursion only descends into
-/// maps of `base`, and a map `base` lacks is built fresh. Relative playback
-/// paths of obstacle entries are made absolute against `over_dir`.
-void merge_into(YAML::Node base, const YAML::Node& over, const std::string& over_dir, bool root) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.Scalar();
-    if (root && key == "obstacles" && kv.second.IsSequence()) {
-      YAML::Node list(YAML::NodeType::Sequence);
-      for (const YAML::Node& entry : kv.second) {
-        if (entry.IsMap() && entry["playback"].IsScalar()) {
-          YAML::Node copy(YAML::NodeType::Map);
-          for (const auto& f : entry) copy[f.first.Scalar()] = f.second;
-          copy["playback"] = absolute_for_scenario(resolve(over_dir, entry["playback"].Scalar()));
-          list.push_back(copy);
-        } else {
-          list.push_back(entry);
-        }
-      }
-      base[key] = list;
-    } else if (kv.second.IsMap()) {
-      if (!base[key].IsMap()) base[key] = YAML::Node(YAML::NodeType::Map);
-      merge_into(base[key], kv.second, over_dir, false);
-    } else {
-      base[key] = kv.second;
-    }
-  }
-}
-
 void hash_playback(Fnv1a64& h, const Scenario& s) {
   std::set<const PlaybackData*> seen;
   for (const ObstacleSpec& o : s.obstacles) {
@@ -303,6 +280,8 @@ struct Variant {
   std::shared_ptr<const Scenario> scenario;
   std::uint64_t content_hash = 0;
   bool overridden = false;  ///< differs from the scenario file as written
+  /// The overrides merged, in order, as `vomcts run --override` takes them.
+  std::shared_ptr<const std::vector<std::string>> overrides;
 };
 
 /// A scenario entry's variants: one for every seed, or one per seed (playback).
@@ -443,14 +422,19 @@ class SpecLoader {
     const std::string scenario_dir = fs::path(e.file).parent_path().string();
     YAML::Node doc = load_yaml(read_text_file(e.file, limits::kScenarioFileBytes), e.file);
     const bool overridden = global_overrides_ || e.overrides || playback_file != nullptr;
-    if (global_overrides_) merge_into(doc, *global_overrides_, base_, true);
-    if (e.overrides) merge_into(doc, *e.overrides, base_, true);
+    auto texts = std::make_shared<std::vector<std::string>>();
+    auto merge = [&](const YAML::Node& over) {
+      merge_scenario_override(doc, over, base_);
+      texts->push_back(override_text(over, base_));
+    };
+    if (global_overrides_) merge(*global_overrides_);
+    if (e.overrides) merge(*e.overrides);
     if (playback_file) {
       YAML::Node entry(YAML::NodeType::Map);
       entry["playback"] = absolute_for_scenario(*playback_file);
-      YAML::Node list(YAML::NodeType::Sequence);
-      list.push_back(entry);
-      doc["obstacles"] = list;
+      YAML::Node over(YAML::NodeType::Map);
+      over["obstacles"].push_back(entry);
+      merge(over);
     }
     Scenario s;
     try {
@@ -477,6 +461,7 @@ class SpecLoader {
     v.content_hash = h.value();
     v.scenario = std::make_shared<const Scenario>(std::move(s));
     v.overridden = overridden;
+    v.overrides = std::move(texts);
     return v;
   }
 
@@ -526,11 +511,10 @@ class SpecLoader {
   void add_cells(const ScenarioEntry& e, const PlannerEntry& p, const Variants& variants,
                  std::vector<Cell>& cells) {
     const PlannerInfo& info = find_planner(p.label.planner_name);
-    const std::shared_ptr<const Params>& base = p.params;
     const std::shared_ptr<const std::vector<GridAxis>>& grid = p.grid;
     // Where each grid axis sits among the planner's parameters (values() order).
     std::vector<int> axis_of_param;
-    for (const auto& [name, value] : base->values()) {
+    for (const auto& [name, value] : p.params->values()) {
       int axis = -1;
       for (std::size_t k = 0; k < grid->size(); ++k)
         if ((*grid)[k].name == name) axis = static_cast<int>(k);
@@ -552,7 +536,7 @@ class SpecLoader {
         const Variant* variant = variants.find(p.seeds[i]);
         if (!variant) continue;  // playback file absent: noted, skipped
         std::shared_ptr<const CellGroup>& group = groups[variant->scenario.get()];
-        if (!group) group = make_group(e, p, base, grid, info, *variant);
+        if (!group) group = make_group(e, p, entry_params(p, *variant->scenario), grid, info, *variant);
         if (variant != config_of) {  // once per grid point, unless playback varies it by seed
           config_of = variant;
           // The config of old sweeps: the scenario's content, the planner, every
@@ -561,7 +545,7 @@ class SpecLoader {
           h.add_u64(variant->content_hash);
           h.add_u64(hash_name(group->planner_name));
           std::size_t j = 0;
-          for (const auto& [name, value] : base->values()) {
+          for (const auto& [name, value] : group->base_params->values()) {
             const int axis = axis_of_param[j++];
             h.add_u64(hash_name(name));
             h.add_u64(hash_name(axis < 0 ? value : (*grid)[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]]));
@@ -587,6 +571,15 @@ class SpecLoader {
     }
   }
 
+  /// The entry's settings on `scenario` by the rule `vomcts run` follows
+  /// (resolve_planner): the shared defaults-plus-params copy, unless the
+  /// scenario's `planner:` block names this planner with settings of its own.
+  static std::shared_ptr<const Params> entry_params(const PlannerEntry& p, const Scenario& scenario) {
+    if (scenario.planner.name != p.label.planner_name || scenario.planner.params.empty()) return p.params;
+    return std::make_shared<const Params>(
+        resolve_planner(scenario, p.label.planner_name, p.assignments, p.field + ".params").params);
+  }
+
   static std::shared_ptr<const CellGroup> make_group(const ScenarioEntry& e, const PlannerEntry& p,
                                                      const std::shared_ptr<const Params>& base,
                                                      const std::shared_ptr<const std::vector<GridAxis>>& grid,
@@ -600,6 +593,7 @@ class SpecLoader {
     g->max_steps = p.max_steps;
     g->world = variant.scenario;
     g->overridden = variant.overridden;
+    g->overrides = variant.overrides;
     g->plugin_file = info.plugin_file;
     g->plugin_hash = info.plugin_hash;
     return g;
@@ -751,16 +745,27 @@ std::string Cell::config_text() const { return hash_hex(config); }
 
 std::string rerun_command(const Cell& cell) {
   const CellGroup& g = *cell.group;
-  std::string cmd = "vomcts run " + g.world->path;
-  if (!g.plugin_file.empty()) cmd += " --plugin " + g.plugin_file;
+  // One word for a POSIX shell: as it is when plain, else in single quotes
+  // (each ' as '\'').
+  auto quoted = [](const std::string& text) {
+    const bool plain = !text.empty() && text.find_first_not_of(
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./=:,+-@%") == std::string::npos;
+    if (plain) return text;
+    std::string out = "'";
+    for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+  };
+  std::string cmd = "vomcts run " + quoted(g.world->path);
+  if (g.overrides)
+    for (const std::string& o : *g.overrides) cmd += " --override " + quoted(o);
+  if (!g.plugin_file.empty()) cmd += " --plugin " + quoted(g.plugin_file);
   cmd += " --planner " + g.planner_name;
-  const Params defaults = default_params(g.planner_name);
-  const Params params = cell.params();  // named: a range over a temporary's member would dangle
-  for (const auto& [k, v] : params.values())
-    if (defaults.values().at(k) != v) cmd += " --set " + k + "=" + v;
+  // Every setting `vomcts run` would not pick by itself on this scenario
+  // (its defaults, or the scenario's own planner: block).
+  for (const std::string& a : settings_beyond_scenario(*g.world, {g.planner_name, cell.params()}))
+    cmd += " --set " + quoted(a);
   cmd += " --seed " + std::to_string(cell.seed);
   if (g.max_steps > 0) cmd += " --max-steps " + std::to_string(g.max_steps);
-  if (g.overridden) cmd += "  (plus the spec's scenario overrides, which this command lacks)";
   return cmd;
 }
 

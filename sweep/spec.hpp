@@ -30,14 +30,20 @@ struct CellGroup {
   std::string scenario;      ///< the scenario entry's name
   std::string planner;       ///< the planner entry's label (tables, figures)
   std::string planner_name;  ///< registry name
-  /// Defaults plus the entry's fixed `params:` (a Params copy holds the
-  /// planner's declarations: ~5 KB); a cell's grid values go on top.
+  /// The entry's settings on this scenario as `vomcts run` resolves them
+  /// (resolve_planner: defaults, the scenario's `planner:` block when it names
+  /// this planner, then the entry's `params:`); a cell's grid values go on
+  /// top. Shared by the entry's groups unless a scenario block differs (a
+  /// Params copy holds the planner's declarations: ~5 KB).
   std::shared_ptr<const Params> base_params;
   /// The grid, spec order, last axis fastest; empty: one grid point.
   std::shared_ptr<const std::vector<GridAxis>> grid;
   int max_steps = 0;         ///< 0: the scenario's
   std::shared_ptr<const Scenario> world;  ///< scenario with overrides (and playback) applied
   bool overridden = false;   ///< the spec changed the scenario file's content
+  /// The spec's overrides (and playback file) as merged, in order, each as
+  /// `vomcts run --override` takes it: what the rerun command names.
+  std::shared_ptr<const std::vector<std::string>> overrides;
   std::string plugin_file;   ///< the planner's plugin file, "" for a built-in planner
   std::string plugin_hash;   ///< its content hash (part of the config: a changed plugin is not resumed)
 };
@@ -113,7 +119,10 @@ std::vector<const Cell*> shard_cells(const std::vector<Cell>& cells, int index, 
 /// "i/N" -> (i, N), 1 <= i <= N; throws vomcts::Error otherwise.
 std::pair<int, int> parse_shard(const std::string& text);
 
-/// The shell command that reruns one cell alone (for error messages).
+/// The shell command that reruns one cell alone and reproduces its hash:
+/// `vomcts run` on the scenario file with the spec's overrides (--override),
+/// the plugin, every setting `run` would not pick by itself (--set), the seed
+/// and the step limit.
 std::string rerun_command(const Cell& cell);
 
 }  // namespace vomcts

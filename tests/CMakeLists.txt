@@ -41,6 +41,9 @@ vomcts_test_binary(plugin plugin)
 target_compile_definitions(plugin_tests PRIVATE ${VOMCTS_BAD_PLUGIN_DEFS}
   VOMCTS_EXAMPLE_PLUGIN="$<TARGET_FILE:example_planner>")
 add_dependencies(plugin_tests vomcts example_planner)
+# The sweep's rerun commands are checked on a plugin planner's cells too.
+target_compile_definitions(sweep_tests PRIVATE VOMCTS_EXAMPLE_PLUGIN="$<TARGET_FILE:example_planner>")
+add_dependencies(sweep_tests vomcts example_planner)
 foreach(kind ${VOMCTS_BAD_PLUGINS})
   add_dependencies(plugin_tests bad_plugin_${kind})
 endforeach()

@@ -6,6 +6,7 @@
 #include "planners/registry.hpp"
 #include "plugin/loader.hpp"
 #include "sim/episode.hpp"
+#include "sim/scenario_override.hpp"
 #include "tools/commands.hpp"
 #include "tools/render_flags.hpp"
 #include "tools/run_setup.hpp"
@@ -17,6 +18,7 @@ struct RunArgs {
   std::string scenario;
   std::string planner;
   std::vector<std::string> sets;
+  std::vector<std::string> overrides;
   std::vector<std::string> plugins;
   std::vector<std::string> metric_settings;
   std::uint64_t seed = 0;
@@ -33,6 +35,9 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->add_option("scenario", args.scenario, "scenario YAML file")->required();
   cmd->add_option("--planner", args.planner, "planner name (see `vomcts planners`)");
   cmd->add_option("--set", args.sets, "planner parameter, name=value (repeatable)");
+  cmd->add_option("--override", args.overrides,
+                  "YAML map merged into the scenario, as a sweep's overrides: are, e.g. "
+                  "'{episode: {max_steps: 50}}' (repeatable, in order; docs/experiments.md)");
   add_plugin_option(*cmd, args.plugins);
   cmd->add_option("--metric", args.metric_settings,
                   "metric threshold, name=value, over the scenario's `metrics:` (repeatable; docs/metrics.md)");
@@ -46,13 +51,13 @@ void add_run_command(CLI::App& app, Action& chosen) {
   cmd->callback([&chosen] {
     chosen = [] {
       load_plugins(args.plugins);
-      Scenario scenario = load_checked_scenario(args.scenario);
+      Scenario scenario = load_overridden_scenario(args.scenario, args.overrides);
       for (const std::string& a : args.metric_settings) apply_metric_assignment(scenario.metrics, a, "--metric");
       // Every output path is checked before the episode runs: a bad one
       // costs no episode and leaves no file.
       check_outputs(scenario_inputs(args.scenario, scenario),
                     {{"--out", args.out}, {"--gif", args.render.gif}, {"--frames", args.render.frames, true}});
-      const PlannerChoice choice = choose_planner(scenario, args.planner, args.sets);
+      const PlannerChoice choice = resolve_planner(scenario, args.planner, args.sets);
       auto planner = make_planner(choice.name, choice.params);
       RenderOutputs render(args.render);
       RunOptions options;

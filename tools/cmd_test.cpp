@@ -67,7 +67,7 @@ CaseResult run_case(const Case& c) {
   const Expectation& e = *c.expectation;
   try {
     check_planner_blocks(c.file->scenario, {e});  // errors name expect.planner / expect.params
-    const PlannerChoice choice = choose_planner(c.file->scenario, e.planner, e.params);
+    const PlannerChoice choice = resolve_planner(c.file->scenario, e.planner, e.params);
     auto planner = make_planner(choice.name, choice.params);
     RunOptions options;
     options.planner_name = choice.name;

@@ -12,82 +12,12 @@
 #include "core/error.hpp"
 #include "core/params.hpp"
 #include "sim/atomic_file.hpp"
-#include "planners/registry.hpp"
 
 namespace vomcts::cli {
 
 void add_plugin_option(CLI::App& cmd, std::vector<std::string>& paths) {
   cmd.add_option("--plugin", paths,
                  "planner plugin to load, a shared library (repeatable; docs/sdk.md)");
-}
-
-std::string default_planner_name() {
-  for (const PlannerInfo& p : planner_registry())
-    if (p.name == "mcts_vo_tree") return p.name;
-  return "straight";
-}
-
-PlannerChoice choose_planner(const Scenario& scenario, const std::string& requested,
-                             const std::vector<std::string>& assignments) {
-  PlannerChoice c;
-  c.name = !requested.empty()            ? requested
-           : !scenario.planner.name.empty() ? scenario.planner.name
-                                            : default_planner_name();
-  try {
-    c.params = default_params(c.name);
-  } catch (const Error& e) {
-    if (!requested.empty() || scenario.planner.name_at.empty()) throw;
-    throw Error(scenario.planner.name_at + ": " + e.what());
-  }
-  if (scenario.planner.name == c.name) {
-    for (const auto& [k, v] : scenario.planner.params) {
-      try {
-        c.params.set(k, v);
-      } catch (const Error& e) {
-        const auto at = scenario.planner.params_at.find(k);
-        throw Error(at != scenario.planner.params_at.end()
-                        ? at->second + ": " + e.what()
-                        : detail::concat(scenario.path, ": planner.params: ", e.what()));
-      }
-    }
-  }
-  for (const std::string& a : assignments) {
-    try {
-      c.params.set_assignment(a);
-    } catch (const Error& e) {
-      throw Error(detail::concat("--set ", a, ": ", e.what(), " (planner ", c.name, ")"));
-    }
-  }
-  return c;
-}
-
-void check_planner_blocks(const Scenario& scenario, const std::vector<Expectation>& cases) {
-  if (!scenario.planner.name.empty()) choose_planner(scenario, "", {});
-  for (const Expectation& e : cases) {
-    const std::string name = e.planner.empty() ? scenario.planner.name : e.planner;
-    if (name.empty()) continue;  // `vomcts test` says so when it runs the case
-    PlannerChoice c;
-    try {
-      c = choose_planner(scenario, name, {});
-    } catch (const Error& err) {
-      if (e.planner.empty()) throw;
-      throw Error(e.planner_at + ": " + err.what());
-    }
-    for (std::size_t k = 0; k < e.params.size(); ++k) {
-      try {
-        c.params.set_assignment(e.params[k]);
-      } catch (const Error& err) {
-        throw Error(detail::concat(k < e.params_at.size() ? e.params_at[k] : e.planner_at, ": ",
-                                   err.what(), " (planner ", c.name, ")"));
-      }
-    }
-  }
-}
-
-Scenario load_checked_scenario(const std::string& path) {
-  RegressionFile file = load_regression_file(path);
-  check_planner_blocks(file.scenario, file.cases);
-  return std::move(file.scenario);
 }
 
 CLI::Validator decimal_in(std::int64_t lo, std::int64_t hi) {

@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the commands that run episodes: choose the planner and its
-// parameters from (scenario defaults, --planner, --set), in that order.
+// Shared by the commands: CLI validators, the output guard, the version
+// text and escaping. Which planner an episode runs is sim/planner_choice.hpp.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <memory>
@@ -12,6 +12,7 @@
 #include "core/planner.hpp"
 #include "sim/episode.hpp"
 #include "sim/expectation.hpp"
+#include "sim/planner_choice.hpp"
 #include "sim/scenario.hpp"
 
 namespace vomcts::cli {
@@ -23,29 +24,6 @@ void add_plugin_option(CLI::App& cmd, std::vector<std::string>& paths);
 /// "vomcts 0.2.0 (commit 0123456789ab)", the commit only in a build from a
 /// git checkout ("+dirty" when tracked files differed from it).
 std::string version_text();
-
-/// The planner the README's default run uses when a scenario names none.
-std::string default_planner_name();
-
-struct PlannerChoice {
-  std::string name;
-  Params params;
-};
-
-/// `requested` empty: the scenario's planner, else the default. The scenario's
-/// params apply only to the planner it names; `assignments` ("k=v") last.
-PlannerChoice choose_planner(const Scenario& scenario, const std::string& requested,
-                             const std::vector<std::string>& assignments);
-
-/// `vomcts check`'s planner rule, also run by `test` before any case: the
-/// scenario's `planner:` block and every case's expect.planner / expect.params
-/// name a registered planner and valid parameters; errors point at
-/// file:line:col of the value.
-void check_planner_blocks(const Scenario& scenario, const std::vector<Expectation>& cases);
-
-/// A scenario file loaded as every command that runs or draws it does: the
-/// scenario, its `expect:` cases and check_planner_blocks.
-Scenario load_checked_scenario(const std::string& path);
 
 /// Accepts only a plain decimal integer in [lo, hi]. Put it on every integer
 /// option: CLI11 2.1 itself reads "-5" into an unsigned option by wrapping,

@@ -171,20 +171,16 @@ class CppPlanner {
 
   py::tuple plan(const py::handle& obs, const std::shared_ptr<Problem>& explicit_problem) {
     const std::shared_ptr<Problem> problem = observation_problem(obs, explicit_problem);
-    const Snapshot snap = snapshot_from_observation(obs, *problem);
-    const auto seed = py::cast<std::uint64_t>(obs[py::str("episode_seed")]);
-    if (!planner_->supports(problem->spec.robot_limits.model))
-      throw Error(detail::concat("planner '", name_, "' does not support robot.kinematics ",
-                                 to_string(problem->spec.robot_limits.model)));
+    Snapshot snap = snapshot_from_observation(obs, *problem);
+    snap.episode_seed = py::cast<std::uint64_t>(obs[py::str("episode_seed")]);
+    if (snap.step == 0) check_planner_supports(*planner_, name_, problem->spec.robot_limits.model, "");
     std::vector<std::string> warnings;
     PlanResult result;
     {
       py::gil_scoped_release release;
-      // The episode loop resets the planner before step 0 and gives it this
-      // stream at each step (sim/episode.cpp): a manual loop matches the CLI.
-      if (snap.step == 0) planner_->reset();
-      Rng rng(derive_seed(seed, "planner", static_cast<std::uint64_t>(snap.step)));
-      result = guarded_plan(*planner_, snap, rng, warnings, &last_planning_time_);
+      // The episode loop's own rules (reset at step 0, the step's stream, the
+      // guards): a manual loop makes the decisions `vomcts run` makes.
+      result = plan_episode_step(*planner_, snap, warnings, &last_planning_time_);
     }
     last_stats_ = stats_to_python(result.stats);
     last_warnings_ = warnings;
@@ -214,8 +210,8 @@ class CppPlanner {
 /// runner drive it like any other planner.
 class PyPlanner : public Planner {
  public:
-  PyPlanner(py::object object, std::string name, int capacity, std::uint64_t seed)
-      : object_(std::move(object)), name_(std::move(name)), capacity_(capacity), seed_(seed) {}
+  PyPlanner(py::object object, std::string name, int capacity)
+      : object_(std::move(object)), name_(std::move(name)), capacity_(capacity) {}
   ~PyPlanner() override {
     py::gil_scoped_acquire gil;
     object_ = py::object();
@@ -231,7 +227,9 @@ class PyPlanner : public Planner {
       reset_pending_ = false;
       if (py::hasattr(object_, "reset")) object_.attr("reset")(problem_);
     }
-    const py::object obs = make_observation(snapshot, problem_, capacity_, seed_);
+    // The episode's seed and step as the episode loop has them, whoever
+    // drives it (run_episode, a sweep cell, a sweep worker process).
+    const py::object obs = make_observation(snapshot, problem_, capacity_, snapshot.episode_seed);
     const py::object out = object_.attr("plan")(obs);
     PlanResult result;
     const Kinematics model = snapshot.spec().robot_limits.model;
@@ -257,7 +255,6 @@ class PyPlanner : public Planner {
   py::object object_;
   std::string name_;
   int capacity_;
-  std::uint64_t seed_;
   bool reset_pending_ = true;
   std::shared_ptr<Problem> problem_;
 };
@@ -294,7 +291,7 @@ ScenarioPtr scenario_from(const py::handle& scenario) {
   if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
     const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
     try {
-      return note_inputs(std::make_shared<Scenario>(cli::load_checked_scenario(path)));
+      return note_inputs(std::make_shared<Scenario>(load_checked_scenario(path)));
     } catch (const Error& e) {
       raise_scenario_error(e);
     }
@@ -313,7 +310,7 @@ py::dict run_episode_py(const py::handle& scenario_in, const py::object& planner
   options.keep_steps = !record_path.empty() || !gif_path.empty();
   std::unique_ptr<Planner> made;
   if (py::isinstance<py::str>(planner) || planner.is_none()) {
-    const cli::PlannerChoice choice = cli::choose_planner(
+    const PlannerChoice choice = resolve_planner(
         *scenario, planner.is_none() ? std::string() : planner.cast<std::string>(), assignments(params));
     options.planner_name = choice.name;
     options.planner_params = choice.params;
@@ -326,8 +323,7 @@ py::dict run_episode_py(const py::handle& scenario_in, const py::object& planner
     if (py::hasattr(planner, "name") && py::isinstance<py::str>(planner.attr("name")))
       name = planner.attr("name").cast<std::string>();
     options.planner_name = name;
-    made = std::make_unique<PyPlanner>(planner, name,
-                                       capacity > 0 ? capacity : default_capacity(*scenario), options.seed);
+    made = std::make_unique<PyPlanner>(planner, name, capacity > 0 ? capacity : default_capacity(*scenario));
   }
   // The CLI's output guard: writable, not an input (the scenario or its data
   // files, by device and inode), not the same file twice.
@@ -389,7 +385,7 @@ void register_python_planner(const std::string& name, const std::string& doc) {
     py::object object = factories[py::str(name)]();
     if (!py::hasattr(object, "plan"))
       throw Error("sweep: the factory of '" + name + "' returned an object without plan(obs)");
-    return std::make_unique<PyPlanner>(std::move(object), name, 0, 0);
+    return std::make_unique<PyPlanner>(std::move(object), name, 0);
   };
   register_planner(std::move(info));
 }
@@ -446,7 +442,7 @@ PYBIND11_MODULE(_core, m) {
           [](const std::string& text, const std::string& name, const std::string& base_dir) {
             try {
               Scenario s = parse_scenario(text, name, base_dir);
-              cli::check_planner_blocks(s, {});
+              check_planner_blocks(s, {});
               return note_inputs(std::make_shared<Scenario>(std::move(s)));
             } catch (const Error& e) {
               raise_scenario_error(e);

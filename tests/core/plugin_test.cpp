@@ -26,6 +26,7 @@ TEST(PluginAbi, EveryLayoutChangeBumpsTheVersion) {
       {1, 0x36f8739ddbdaf7f4ULL},
       {2, 0x24443c648a028ec3ULL},  // issue 13: Action carries the kinematic model, ProblemSpec its limits
       {3, 0x8ff63345b094a2e2ULL},  // PlanStats::scalars became StatScalars (typed keys, no silent reads)
+      {4, 0x057924745a0fc895ULL},  // Snapshot::episode_seed (the seed naming the episode, for every planner)
   };
   const std::uint64_t now = plugin_abi_fingerprint();
   bool listed = false;
