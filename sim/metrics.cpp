@@ -63,6 +63,14 @@ constexpr std::array<MetricInfo, kMetricCount> kTable = {{
     {MetricId::planning_time_p95, "planning_time_p95", "s", K::real, kLower,
      "95th percentile of the planning time per step", true},
     {MetricId::planning_time_max, "planning_time_max", "s", K::real, kLower, "max planning time per step", true},
+    {MetricId::speed_jerk_mean, "speed_jerk_mean", "m/s^3", K::real, kLower,
+     "mean |second difference of the scalar speed| / dt^2 (jerk along the path)"},
+    {MetricId::speed_jerk_max, "speed_jerk_max", "m/s^3", K::real, kLower,
+     "max |second difference of the scalar speed| / dt^2"},
+    {MetricId::time_to_personal_space_min, "time_to_personal_space_min", "s", K::real, kHigher,
+     "minimum time until the robot enters an obstacle's personal space if everyone kept their true velocity"},
+    {MetricId::spl_goal_distance, "spl_goal_distance", "1", K::real, kHigher,
+     "success weighted by (distance to the goal centre / max(path length, that distance))"},
 }};
 
 constexpr bool table_in_order() {
@@ -212,6 +220,15 @@ void MetricAccumulator::add_step(const StepRecord& step) {
       ++jerk_n_;
     }
     acceleration_ = a;
+    // The same differences of the scalar speed |v_k|: the path's own (tangential) jerk.
+    const double speed_rate = (v.norm() - velocity_->norm()) / dt_;
+    if (speed_change_rate_) {
+      const double j = std::abs(speed_rate - *speed_change_rate_) / dt_;
+      speed_jerk_sum_ += j;
+      speed_jerk_max_ = std::max(speed_jerk_max_, j);
+      ++speed_jerk_n_;
+    }
+    speed_change_rate_ = speed_rate;
   }
   velocity_ = v;
 
@@ -225,17 +242,33 @@ void MetricAccumulator::add_step(const StepRecord& step) {
   if (v.norm() < settings_.stall_speed && (p - goal_).norm() > goal_tolerance_) stalled_ += dt_;
 
   // Obstacles at the step end: clearance (surface gap) and time to contact.
+  // An obstacle's velocity is that over the step just ended, so it counts in
+  // the time to contact only when the obstacle was there at the step start
+  // (at step 0 every recorded velocity is such): one appearing at this step
+  // end has none (or, re-entering, the world's stale one) and is left out of
+  // this step's time to contact. One that was there and has no velocity
+  // means an old record: velocities unknown for the whole episode.
   double nearest = std::numeric_limits<double>::infinity();
+  present_now_.clear();
   for (const ObstacleState& o : step.obstacles) {
     const double gap = (o.position - p).norm() - robot_radius_ - o.radius;
     nearest = std::min(nearest, gap);
+    present_now_.push_back(o.id);
+    const bool was_present =
+        steps_ == 1 || std::binary_search(present_before_.begin(), present_before_.end(), o.id);
     if (!o.velocity) {
-      velocities_known_ = false;
+      if (steps_ > 1 && was_present) velocities_known_ = false;
       continue;
     }
-    if (const auto t = time_to_contact(o.position - p, *o.velocity - v, robot_radius_ + o.radius))
+    if (!was_present) continue;
+    const Vec2 dp = o.position - p, dv = *o.velocity - v;
+    if (const auto t = time_to_contact(dp, dv, robot_radius_ + o.radius))
       ttc_min_ = std::min(ttc_min_.value_or(*t), *t);
+    if (const auto t = time_to_contact(dp, dv, robot_radius_ + o.radius + settings_.personal_space))
+      ttc_personal_min_ = std::min(ttc_personal_min_.value_or(*t), *t);
   }
+  std::sort(present_now_.begin(), present_now_.end());
+  present_before_.swap(present_now_);
   if (std::isfinite(nearest)) {
     clearance_min_ = std::min(clearance_min_, nearest);
     clearance_sum_ += nearest;
@@ -268,6 +301,9 @@ EpisodeMetrics MetricAccumulator::finish(const EpisodeSummary& summary) const {
     set(MetricId::path_length_ratio, path_length_ / shortest);
     set(MetricId::spl, success ? shortest / std::max(path_length_, shortest) : 0.0);
   }
+  // Anderson et al.'s and robot_sf's reference: the distance to the goal itself.
+  if (const double to_goal = (goal_ - start_).norm(); to_goal > 0.0)
+    set(MetricId::spl_goal_distance, success ? to_goal / std::max(path_length_, to_goal) : 0.0);
   if (accel_n_ > 0) {
     set(MetricId::acceleration_mean, accel_sum_ / accel_n_);
     set(MetricId::acceleration_max, accel_max_);
@@ -275,6 +311,10 @@ EpisodeMetrics MetricAccumulator::finish(const EpisodeSummary& summary) const {
   if (jerk_n_ > 0) {
     set(MetricId::jerk_mean, jerk_sum_ / jerk_n_);
     set(MetricId::jerk_max, jerk_max_);
+  }
+  if (speed_jerk_n_ > 0) {
+    set(MetricId::speed_jerk_mean, speed_jerk_sum_ / speed_jerk_n_);
+    set(MetricId::speed_jerk_max, speed_jerk_max_);
   }
   if (path_length_ > 0.0) set(MetricId::path_irregularity, turning_ / path_length_);
   if (steps_ > 0) set(MetricId::stalled_time, stalled_);
@@ -288,8 +328,10 @@ EpisodeMetrics MetricAccumulator::finish(const EpisodeSummary& summary) const {
     set(MetricId::intimate_space_fraction, static_cast<double>(intimate_) / steps_);
     set(MetricId::personal_space_fraction, static_cast<double>(personal_) / steps_);
   }
-  // Left out when velocities are missing (old records) or nobody was ever on a collision course.
+  // Left out when velocities are missing (old records) or nobody present at a
+  // step's start and end was ever on a collision course.
   if (velocities_known_ && ttc_min_) set(MetricId::time_to_collision_min, *ttc_min_);
+  if (velocities_known_ && ttc_personal_min_) set(MetricId::time_to_personal_space_min, *ttc_personal_min_);
 
   set_planning_metrics(m, planning_);
   return m;

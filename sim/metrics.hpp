@@ -56,8 +56,14 @@ enum class MetricId : int {
   planning_time_median,
   planning_time_p95,
   planning_time_max,
+  // The field's second common forms (docs/metrics.md), after the columns
+  // earlier versions wrote: none changes another metric's value.
+  speed_jerk_mean,
+  speed_jerk_max,
+  time_to_personal_space_min,
+  spl_goal_distance,
 };
-inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(MetricId::planning_time_max) + 1;
+inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(MetricId::spl_goal_distance) + 1;
 
 /// How a metric's values aggregate over episodes.
 enum class MetricKind {
@@ -152,6 +158,7 @@ class MetricAccumulator {
   double last_direction_;           // rad: heading of the last moving displacement (initially the robot's heading)
   std::optional<Vec2> velocity_;    // m/s over the last step
   std::optional<Vec2> acceleration_;
+  std::optional<double> speed_change_rate_;  // m/s^2, (|v_k| - |v_(k-1)|) / dt over the last step
   int steps_ = 0;
   double path_length_ = 0.0;
   double turning_ = 0.0;            // rad, total |heading change|
@@ -159,12 +166,20 @@ class MetricAccumulator {
   int accel_n_ = 0;
   double jerk_sum_ = 0.0, jerk_max_ = 0.0;
   int jerk_n_ = 0;
+  double speed_jerk_sum_ = 0.0, speed_jerk_max_ = 0.0;  // m/s^3, |second difference of the speed| / dt^2
+  int speed_jerk_n_ = 0;
   double stalled_ = 0.0;            // s
   double clearance_min_ = 0.0, clearance_sum_ = 0.0;
   int clearance_n_ = 0;
   int near_misses_ = 0, intimate_ = 0, personal_ = 0;
   std::optional<double> ttc_min_;
+  std::optional<double> ttc_personal_min_;  // s, to the personal-space boundary
+  /// False once an obstacle present at the previous step end has no velocity:
+  /// a record written before velocities were kept (new records omit one only
+  /// where the obstacle was absent at the step start, its first appearance).
   bool velocities_known_ = true;
+  std::vector<int> present_before_;  // sorted ids of the obstacles at the previous step end (none before step 0)
+  std::vector<int> present_now_;     // this step end's, swapped into present_before_ (no allocation per step)
   std::vector<double> planning_;    // s per step
 };
 

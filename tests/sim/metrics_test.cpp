@@ -167,6 +167,67 @@ TEST(Metrics, ConstantVelocityApproach) {
   EXPECT_NEAR(*time_to_contact({5, 0.6}, {-1, 0}, 1.0), 5.0 - 0.8, 1e-12);  // grazes at x = 0.8
 }
 
+/// An obstacle (r 0.2) moving at -0.2 m/s along x towards a robot standing at
+/// the origin, present at the step ends listed (absent at the others), with a
+/// velocity where the world would record one; 5 step ends.
+EpisodeRecord obstacle_present_at(const std::vector<int>& present_steps, bool with_velocities) {
+  EpisodeRecord r = trajectory({0, 0}, 0.0, std::vector<Vec2>(5, Vec2(0, 0)), {9, 9}, Outcome::timeout);
+  for (const int k : present_steps) {
+    ObstacleState o;
+    o.id = 3;
+    o.radius = 0.2;
+    o.position = {4.5 - 0.2 * k, 0.0};
+    if (with_velocities) o.velocity = Vec2(-0.2, 0.0);
+    r.steps[static_cast<std::size_t>(k)].obstacles.push_back(o);
+  }
+  return r;
+}
+
+TEST(Metrics, ObstacleAppearingWithoutVelocityIsLeftOutOfThatStepOnly) {
+  // Appears at step end 1 (no velocity there: it was not present at the step
+  // start, as a recorded pedestrian's first appearance), then moves with one.
+  EpisodeRecord r = obstacle_present_at({1, 2, 3, 4}, true);
+  r.steps[1].obstacles.front().velocity.reset();
+  // Step end 4: gap 4.5 - 0.8 - 0.5 = 3.2 m closing at 0.2 m/s: 16 s.
+  EXPECT_NEAR(value(metrics_of_record(r), MetricId::time_to_collision_min), 16.0, 1e-9);
+  // A velocity at a step end where the obstacle was absent at the step start
+  // (the world's stale one after a re-entry) is not that step's: left out.
+  EpisodeRecord gap = obstacle_present_at({0, 2}, true);
+  gap.steps[2].obstacles.front().velocity = Vec2(-10.0, 0.0);  // would give (4.1 - 0.5) / 10 s
+  EXPECT_NEAR(value(metrics_of_record(gap), MetricId::time_to_collision_min), (4.5 - 0.5) / 0.2, 1e-9);
+  // Present at consecutive step ends without velocities: a record written
+  // before they were kept; the metric is left out, not guessed.
+  EXPECT_FALSE(metrics_of_record(obstacle_present_at({1, 2, 3}, false))[MetricId::time_to_collision_min]);
+  // Never present at two consecutive step ends and none recorded: nothing to say either way.
+  EXPECT_FALSE(metrics_of_record(obstacle_present_at({0, 2, 4}, false))[MetricId::time_to_collision_min]);
+}
+
+/// ../shared/datasets beside the checkout, or "" (the caller skips).
+std::string datasets_dir() {
+  const std::filesystem::path p = std::filesystem::path(VOMCTS_SOURCE_DIR) / ".." / "shared" / "datasets";
+  return std::filesystem::is_directory(p) ? p.string() : "";
+}
+
+TEST(Metrics, TimeToCollisionAmongRecordedPedestrians) {
+  // Recorded people appear at step ends with no velocity; the metric used to
+  // be dropped for the whole episode then (issue 31: dwa, eth, seed 1).
+  if (datasets_dir().empty()) GTEST_SKIP() << VOMCTS_SOURCE_DIR << "/../shared/datasets is absent";
+  const Scenario s = load_scenario(std::string(VOMCTS_SOURCE_DIR) + "/scenarios/eth.yaml");
+  auto planner = make_planner("dwa", default_params("dwa"));
+  RunOptions o;
+  o.seed = 1;
+  const EpisodeRecord rec = run_episode(s, *planner, o);
+  bool appears_without_velocity = false;
+  for (const StepRecord& st : rec.steps)
+    for (const ObstacleState& ob : st.obstacles) appears_without_velocity |= !ob.velocity;
+  EXPECT_TRUE(appears_without_velocity) << "the case this test is about";
+  ASSERT_TRUE(rec.summary.metrics[MetricId::time_to_collision_min]);
+  EXPECT_GE(*rec.summary.metrics[MetricId::time_to_collision_min], 0.0);
+  // The saved record gives the same.
+  EXPECT_EQ(metrics_of_record(record_from_json(to_json(rec)))[MetricId::time_to_collision_min],
+            rec.summary.metrics[MetricId::time_to_collision_min]);
+}
+
 TEST(Metrics, CollisionKindsAndFault) {
   EpisodeRecord r = trajectory({0, 0}, 0.0, {{0.3, 0.0}}, {9, 9}, Outcome::collision);
   ContactEvent c;
