@@ -195,9 +195,12 @@ std::vector<std::string> draw_figures(const std::vector<GroupSummary>& groups, c
       const double x_lo = xs.empty() ? 0.0 : *xs.begin();
       const double x_hi = xs.empty() ? 1.0 : (xs.size() == 1 ? x_lo + 1.0 : *xs.rbegin());
 
+      // metric_<name>: the fixed columns already say success and collision
+      // (the rates of summary.csv), and a data file names each column once.
       std::string metric_header;
       for (const MetricId id : set.metrics)
-        for (const char* part : {"", "_lo", "_hi"}) metric_header += " " + std::string(metric_info(id).name) + part;
+        for (const char* part : {"", "_lo", "_hi"})
+          metric_header += " metric_" + std::string(metric_info(id).name) + part;
       std::vector<Series> series;
       for (std::size_t k = 0; k < set.planners.size(); ++k) {
         std::vector<const GroupSummary*> mine;

@@ -86,7 +86,8 @@ SweepInfo parse_sweep_info(const std::string& text, const std::string& name) {
       for (const std::string& m : f.value("metrics", std::vector<std::string>())) {
         const auto id = metric_from_name(m);
         VOMCTS_CHECK(id, name, ": report.figures: unknown metric '", m, "' (known: ", metric_names(), ")");
-        set.metrics.push_back(*id);
+        // A metric listed twice is drawn once (one figure, one set of data columns).
+        if (std::find(set.metrics.begin(), set.metrics.end(), *id) == set.metrics.end()) set.metrics.push_back(*id);
       }
       info.report.figures.push_back(std::move(set));
     }
@@ -198,17 +199,32 @@ std::vector<GroupSummary> summarize_rows(const std::vector<json>& rows, const Sw
   return out;
 }
 
-std::string summary_csv(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
+std::vector<std::string> summary_csv_columns(const SweepInfo& info) {
   const std::string x = info.report.x.empty() ? "x" : info.report.x;
-  std::string csv =
-      "scenario,planner,planner_name,params," + x +
-      ",episodes,success_rate,success_ci95_lo,success_ci95_hi,collision_rate,collision_ci95_lo,"
-      "collision_ci95_hi,any_collision_rate,out_of_bounds_rate,timeout_rate,return_mean,return_std,"
-      "return_ci95_lo,return_ci95_hi,plan_time_median,plan_time_mean,plan_time_std,"
-      "steps_to_goal_mean,steps_to_goal_median,contacts,contacts_missed_by_step_end,warnings";
+  // The intervals of the two older rates are named after the rate
+  // (success_rate_ci95_lo): `<metric>_ci95_lo` belongs to the metric set,
+  // whose `collision` is any ending collision, not collision_rate's.
+  std::vector<std::string> columns = {
+      "scenario", "planner", "planner_name", "params", x, "episodes", "success_rate", "success_rate_ci95_lo",
+      "success_rate_ci95_hi", "collision_rate", "collision_rate_ci95_lo", "collision_rate_ci95_hi",
+      "any_collision_rate", "out_of_bounds_rate", "timeout_rate", "return_mean", "return_std", "return_ci95_lo",
+      "return_ci95_hi", "plan_time_median", "plan_time_mean", "plan_time_std", "steps_to_goal_mean",
+      "steps_to_goal_median", "contacts", "contacts_missed_by_step_end", "warnings"};
   // The metric set (docs/metrics.md), after the columns earlier versions wrote.
   for (const MetricInfo& m : metric_table())
-    for (const char* part : {"_mean", "_ci95_lo", "_ci95_hi", "_n"}) csv += std::string(",") + m.name + part;
+    for (const char* part : {"_mean", "_ci95_lo", "_ci95_hi", "_n"}) columns.push_back(m.name + std::string(part));
+  // The x column takes the grid parameter's name; one named like another
+  // column is written grid_<name> (no other column starts with grid_).
+  if (std::count(columns.begin(), columns.end(), x) > 1) columns[kSummaryXColumn] = "grid_" + x;
+  return columns;
+}
+
+std::string summary_csv(const std::vector<GroupSummary>& groups, const SweepInfo& info) {
+  std::string csv;
+  for (const std::string& c : summary_csv_columns(info)) {
+    if (!csv.empty()) csv += ',';
+    csv += csv_field(c);
+  }
   csv += "\n";
   for (const GroupSummary& g : groups) {
     const MeanSummary& r = g.discounted_return;

@@ -78,6 +78,11 @@ struct GroupSummary {
 std::vector<GroupSummary> summarize_rows(const std::vector<nlohmann::json>& rows,
                                          const SweepInfo& info);
 
+/// summary.csv's column names, each once (docs/experiments.md): the x column
+/// (index kSummaryXColumn) is the report's x parameter, "x" when none.
+std::vector<std::string> summary_csv_columns(const SweepInfo& info);
+inline constexpr std::size_t kSummaryXColumn = 4;
+
 /// The CSV text: a header line, then one line per group. Numbers use %.6g;
 /// undefined values (a std of one episode) are empty fields.
 std::string summary_csv(const std::vector<GroupSummary>& groups, const SweepInfo& info);

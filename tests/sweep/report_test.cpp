@@ -83,7 +83,7 @@ TEST(Report, DrawsEveryFigureSetAsPng) {
   EXPECT_FALSE(fs::exists(dir / "out/figures/paper/tree_metric_spl.png"));
   EXPECT_NE(gp.find("both_mcts.dat' using 1:15:16 with filledcurves"), std::string::npos) << gp;
   EXPECT_NE(gp.find("both_mcts.dat' using 1:17 with"), std::string::npos) << gp;
-  EXPECT_NE(dat.find(" spl spl_lo spl_hi jerk_mean"), std::string::npos) << dat;
+  EXPECT_NE(dat.find(" metric_spl metric_spl_lo metric_spl_hi metric_jerk_mean"), std::string::npos) << dat;
 }
 
 TEST(Report, PlannersWithoutTheXParameterAreFlatOverTheXRange) {
