@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <numbers>
 
 #include "planners/registry.hpp"
@@ -55,6 +57,40 @@ TEST(MetricTable, NamesAreUniqueAndFindable) {
   }
   EXPECT_FALSE(metric_from_name("speed_of_light"));
   EXPECT_NE(metric_names().find("spl"), std::string::npos);
+}
+
+TEST(MetricTable, DocsGiveEveryMetricAUnitAndASource) {
+  // docs/metrics.md: one table row per metric (or per mean/max pair) whose
+  // first cell names it, with its unit and a non-empty source column.
+  std::ifstream in(std::string(VOMCTS_SOURCE_DIR) + "/docs/metrics.md");
+  std::map<std::string, std::vector<std::string>> rows;  // metric name -> the row's cells
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      if (line[i] == '|' && line[i - 1] != '\\') {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += line[i];
+      }
+    }
+    for (std::size_t b = cells[0].find('`'); b != std::string::npos; b = cells[0].find('`', b + 1)) {
+      const std::size_t e = cells[0].find('`', b + 1);
+      if (e == std::string::npos) break;
+      rows[cells[0].substr(b + 1, e - b - 1)] = cells;
+      b = e;
+    }
+  }
+  for (const MetricInfo& m : metric_table()) {
+    SCOPED_TRACE(m.name);
+    const auto it = rows.find(m.name);
+    ASSERT_NE(it, rows.end()) << "no row in docs/metrics.md";
+    ASSERT_EQ(it->second.size(), 5u);
+    EXPECT_EQ(it->second[1], std::string(" ") + m.unit + " ");
+    EXPECT_NE(it->second[3].find_first_not_of(' '), std::string::npos) << "no source";
+  }
 }
 
 TEST(Metrics, StraightLineAtConstantSpeed) {
