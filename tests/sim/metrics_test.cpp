@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <numbers>
 
 #include "planners/registry.hpp"
@@ -55,6 +57,40 @@ TEST(MetricTable, NamesAreUniqueAndFindable) {
   }
   EXPECT_FALSE(metric_from_name("speed_of_light"));
   EXPECT_NE(metric_names().find("spl"), std::string::npos);
+}
+
+TEST(MetricTable, DocsGiveEveryMetricAUnitAndASource) {
+  // docs/metrics.md: one table row per metric (or per mean/max pair) whose
+  // first cell names it, with its unit and a non-empty source column.
+  std::ifstream in(std::string(VOMCTS_SOURCE_DIR) + "/docs/metrics.md");
+  std::map<std::string, std::vector<std::string>> rows;  // metric name -> the row's cells
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      if (line[i] == '|' && line[i - 1] != '\\') {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += line[i];
+      }
+    }
+    for (std::size_t b = cells[0].find('`'); b != std::string::npos; b = cells[0].find('`', b + 1)) {
+      const std::size_t e = cells[0].find('`', b + 1);
+      if (e == std::string::npos) break;
+      rows[cells[0].substr(b + 1, e - b - 1)] = cells;
+      b = e;
+    }
+  }
+  for (const MetricInfo& m : metric_table()) {
+    SCOPED_TRACE(m.name);
+    const auto it = rows.find(m.name);
+    ASSERT_NE(it, rows.end()) << "no row in docs/metrics.md";
+    ASSERT_EQ(it->second.size(), 5u);
+    EXPECT_EQ(it->second[1], std::string(" ") + m.unit + " ");
+    EXPECT_NE(it->second[3].find_first_not_of(' '), std::string::npos) << "no source";
+  }
 }
 
 TEST(Metrics, StraightLineAtConstantSpeed) {
@@ -165,6 +201,67 @@ TEST(Metrics, ConstantVelocityApproach) {
   EXPECT_FALSE(time_to_contact({5, 0}, {1, 0}, 1.0));             // moving apart
   EXPECT_FALSE(time_to_contact({5, 2}, {-1, 0}, 1.0));            // passes 2 m off, needs 1
   EXPECT_NEAR(*time_to_contact({5, 0.6}, {-1, 0}, 1.0), 5.0 - 0.8, 1e-12);  // grazes at x = 0.8
+}
+
+/// An obstacle (r 0.2) moving at -0.2 m/s along x towards a robot standing at
+/// the origin, present at the step ends listed (absent at the others), with a
+/// velocity where the world would record one; 5 step ends.
+EpisodeRecord obstacle_present_at(const std::vector<int>& present_steps, bool with_velocities) {
+  EpisodeRecord r = trajectory({0, 0}, 0.0, std::vector<Vec2>(5, Vec2(0, 0)), {9, 9}, Outcome::timeout);
+  for (const int k : present_steps) {
+    ObstacleState o;
+    o.id = 3;
+    o.radius = 0.2;
+    o.position = {4.5 - 0.2 * k, 0.0};
+    if (with_velocities) o.velocity = Vec2(-0.2, 0.0);
+    r.steps[static_cast<std::size_t>(k)].obstacles.push_back(o);
+  }
+  return r;
+}
+
+TEST(Metrics, ObstacleAppearingWithoutVelocityIsLeftOutOfThatStepOnly) {
+  // Appears at step end 1 (no velocity there: it was not present at the step
+  // start, as a recorded pedestrian's first appearance), then moves with one.
+  EpisodeRecord r = obstacle_present_at({1, 2, 3, 4}, true);
+  r.steps[1].obstacles.front().velocity.reset();
+  // Step end 4: gap 4.5 - 0.8 - 0.5 = 3.2 m closing at 0.2 m/s: 16 s.
+  EXPECT_NEAR(value(metrics_of_record(r), MetricId::time_to_collision_min), 16.0, 1e-9);
+  // A velocity at a step end where the obstacle was absent at the step start
+  // (the world's stale one after a re-entry) is not that step's: left out.
+  EpisodeRecord gap = obstacle_present_at({0, 2}, true);
+  gap.steps[2].obstacles.front().velocity = Vec2(-10.0, 0.0);  // would give (4.1 - 0.5) / 10 s
+  EXPECT_NEAR(value(metrics_of_record(gap), MetricId::time_to_collision_min), (4.5 - 0.5) / 0.2, 1e-9);
+  // Present at consecutive step ends without velocities: a record written
+  // before they were kept; the metric is left out, not guessed.
+  EXPECT_FALSE(metrics_of_record(obstacle_present_at({1, 2, 3}, false))[MetricId::time_to_collision_min]);
+  // Never present at two consecutive step ends and none recorded: nothing to say either way.
+  EXPECT_FALSE(metrics_of_record(obstacle_present_at({0, 2, 4}, false))[MetricId::time_to_collision_min]);
+}
+
+/// ../shared/datasets beside the checkout, or "" (the caller skips).
+std::string datasets_dir() {
+  const std::filesystem::path p = std::filesystem::path(VOMCTS_SOURCE_DIR) / ".." / "shared" / "datasets";
+  return std::filesystem::is_directory(p) ? p.string() : "";
+}
+
+TEST(Metrics, TimeToCollisionAmongRecordedPedestrians) {
+  // Recorded people appear at step ends with no velocity; the metric used to
+  // be dropped for the whole episode then (issue 31: dwa, eth, seed 1).
+  if (datasets_dir().empty()) GTEST_SKIP() << VOMCTS_SOURCE_DIR << "/../shared/datasets is absent";
+  const Scenario s = load_scenario(std::string(VOMCTS_SOURCE_DIR) + "/scenarios/eth.yaml");
+  auto planner = make_planner("dwa", default_params("dwa"));
+  RunOptions o;
+  o.seed = 1;
+  const EpisodeRecord rec = run_episode(s, *planner, o);
+  bool appears_without_velocity = false;
+  for (const StepRecord& st : rec.steps)
+    for (const ObstacleState& ob : st.obstacles) appears_without_velocity |= !ob.velocity;
+  EXPECT_TRUE(appears_without_velocity) << "the case this test is about";
+  ASSERT_TRUE(rec.summary.metrics[MetricId::time_to_collision_min]);
+  EXPECT_GE(*rec.summary.metrics[MetricId::time_to_collision_min], 0.0);
+  // The saved record gives the same.
+  EXPECT_EQ(metrics_of_record(record_from_json(to_json(rec)))[MetricId::time_to_collision_min],
+            rec.summary.metrics[MetricId::time_to_collision_min]);
 }
 
 TEST(Metrics, CollisionKindsAndFault) {
