@@ -75,6 +75,14 @@ if(VOMCTS_SANITIZE)
   set_tests_properties(hostile PROPERTIES ENVIRONMENT VOMCTS_HOSTILE_NO_VLIMIT=1)
 endif()
 
+# The docs as a test (tests/docs/run_docs.py, docs/docs_tests.md): the examples of README.md, docs/*.md
+# and examples/*/README.md marked `sh test` run in a scratch copy of the checkout, spec and expect: YAML
+# blocks load, links resolve, defaults tables match `vomcts planners`. Label docs: `ctest -L docs`.
+add_test(NAME docs
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py --source ${PROJECT_SOURCE_DIR}
+                 --build ${PROJECT_BINARY_DIR} --vomcts $<TARGET_FILE:vomcts>)
+set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 300)
+
 # The Python package (python/, docs/python.md): pytest with the interpreter
 # the extension was built for, and the two examples at quick settings.
 # Labelled python; the sanitizer run leaves the label out (an ASan-built
