@@ -167,7 +167,9 @@ std::vector<Expectation> read_case(const YamlReader& r, const YAML::Node& n,
     const std::string f = field + ".outcome";
     auto one = [&](const YAML::Node& x, const std::string& fx) {
       const auto out = outcome_from_string(r.text(x, fx));
-      if (!out) r.fail(x, fx, "'" + x.Scalar() + "' is not one of success | collision | timeout | out_of_bounds");
+      if (!out)
+        r.fail(x, fx, "'" + x.Scalar() +
+                          "' is not one of success | collision | timeout | out_of_bounds | invalid_action");
       e.outcomes.push_back(*out);
     };
     if (o.IsSequence()) {

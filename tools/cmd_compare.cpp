@@ -76,7 +76,7 @@ void add_compare_command(CLI::App& app, Action& chosen) {
       ->check(decimal_in(0, kMaxSeed))
       ->capture_default_str();
   cmd->add_option("--at", args->options.at,
-                  "only grid points with this value, NAME=VALUE, e.g. m=100 (repeatable)");
+                  "only grid points with this value, NAME=VALUE, e.g. simulations=100 (repeatable)");
   cmd->add_option("--scenario", args->options.scenario, "only this scenario entry of the sweep");
   cmd->add_option("--out", args->out, "CSV output (default: DIR/compare.csv)");
   cmd->callback([&chosen, args] {

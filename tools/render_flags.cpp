@@ -88,12 +88,14 @@ void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs) {
       ->type_name("WxH")
       ->capture_default_str()
       ->check(validator("--size", parse_size));
-  cmd.add_option("--delay", flags.delay_cs, "GIF time per step, 1/100 s")
-      ->capture_default_str()
-      ->transform(decimal_in(0, 65535));
-  cmd.add_option("--hold", flags.hold_cs, "GIF time of the final frame, 1/100 s")
-      ->capture_default_str()
-      ->transform(decimal_in(0, 65535));
+  if (outputs) {  // GIF timing: `render` writes one PNG, so it has neither (refused, not ignored)
+    cmd.add_option("--delay", flags.delay_cs, "GIF time per step, 1/100 s")
+        ->capture_default_str()
+        ->transform(decimal_in(0, 65535));
+    cmd.add_option("--hold", flags.hold_cs, "GIF time of the final frame, 1/100 s")
+        ->capture_default_str()
+        ->transform(decimal_in(0, 65535));
+  }
   cmd.add_option("--antialias", flags.antialias,
                  "Anti-aliasing: draw at N times the size and average N x N blocks "
                  "(1 = off: exact palette colours)")

@@ -25,8 +25,8 @@ struct RenderFlags {
   bool wanted() const { return !gif.empty() || !frames.empty(); }
 };
 
-/// Adds --overlay, --size, --delay, --hold and --antialias to `cmd`; with
-/// `outputs`, also --gif and --frames.
+/// Adds --overlay, --size and --antialias to `cmd`; with `outputs` (a GIF or
+/// frames of an episode), also --gif, --frames, --delay and --hold.
 void add_render_flags(CLI::App& cmd, RenderFlags& flags, bool outputs = true);
 
 /// The GIF and frames the flags ask for, drawn while an episode runs

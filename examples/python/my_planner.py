@@ -2,7 +2,7 @@
 and `vomcts report`.  Run from the checkout:
     PYTHONPATH=build/python /usr/bin/python3 examples/python/my_planner.py [--seeds 20] [--max-steps N]
 """
-import argparse, math, os, shutil, subprocess, sys, tempfile
+import argparse, math, os, subprocess, sys, tempfile
 import numpy as np
 import vomcts
 
@@ -46,7 +46,7 @@ def main():
     report = subprocess.run([cli, "report", runs, "--no-figures"], capture_output=True, text=True)
     sys.stdout.write(report.stdout)
     sys.stderr.write(report.stderr)
-    shutil.rmtree(out)
+    print(f"the sweep folder stays: {out} (spec.yaml, runs/episodes.jsonl, runs/summary.csv)")
     return report.returncode
 
 
