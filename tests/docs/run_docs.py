@@ -19,7 +19,7 @@ Reads README.md, docs/*.md and examples/*/README.md and checks, per file:
   `<!-- defaults: PLANNER, all -->` also requires every parameter of PLANNER to be listed;
 - the plugin ABI version docs/sdk.md says 0.2.0 ships is kPluginAbiVersion of core/plugin.hpp.
 
-Usage: run_docs.py --source DIR --build DIR [--vomcts BIN] [FILE.md ...] [--list]
+Usage: run_docs.py --source DIR --build DIR [--vomcts BIN] [FILE.md ...] [--list | --defaults-table PLANNER]
 Exit 0 when everything passes; each failure names file:line and what differs.
 """
 import argparse
@@ -202,6 +202,26 @@ def planner_defaults(vomcts, env):
         if m and current is not None:
             current[m.group(1)] = m.group(2)
     return table
+
+
+def defaults_table(vomcts, env, planner):
+    """A planner's parameters as the markdown table a `<!-- defaults: PLANNER, all -->` marker checks."""
+    out = subprocess.run([vomcts, "planners"], capture_output=True, text=True, env=env, check=True).stdout
+    rows, current = [], None
+    for line in out.split("\n"):
+        m = re.match(r"^(\S+): ", line)
+        if m:
+            current = m.group(1)
+            continue
+        m = re.match(r"^  (\w+) \((\w+), default ([^,)]*)(?:, (range \[[^\]]*\]|one of [^)]*))?\): (.*)$", line)
+        if m and current == planner:
+            cell = lambda t: t.replace("|", "\\|")
+            rows.append(f"| `{m.group(1)}` | {m.group(2)} | {m.group(3)} | {cell(m.group(4) or '')} | "
+                        f"{cell(m.group(5))} |")
+    if not rows:
+        raise SystemExit(f"run_docs.py: vomcts planners lists no parameters of '{planner}'")
+    return "\n".join([f"<!-- defaults: {planner}, all -->", "| parameter | type | default | values | meaning |",
+                      "|---|---|---|---|---|"] + rows)
 
 
 def python_defaults(python_path):
@@ -388,6 +408,8 @@ def main():
     ap.add_argument("--vomcts", help="default: BUILD/tools/vomcts")
     ap.add_argument("--python-path", help="default: BUILD/python when it holds the package")
     ap.add_argument("--list", action="store_true", help="list the blocks and whether they run; run nothing")
+    ap.add_argument("--defaults-table", metavar="PLANNER",
+                    help="print PLANNER's parameters as a checked markdown table (to paste into a page); run nothing")
     ap.add_argument("files", nargs="*", help="markdown files relative to the source (default: all)")
     a = ap.parse_args()
     source = os.path.abspath(a.source)
@@ -405,6 +427,9 @@ def main():
                VOMCTS_BINARY=vomcts, LC_ALL="C")
     if python_path:
         env["PYTHONPATH"] = python_path
+    if a.defaults_table:
+        print(defaults_table(vomcts, env, a.defaults_table))
+        return 0
     cli = None if a.list else planner_defaults(vomcts, env)
     py = None if a.list else python_defaults(python_path)
 
