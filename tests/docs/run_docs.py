@@ -17,9 +17,10 @@ Reads README.md, docs/*.md and examples/*/README.md and checks, per file:
 - a table after `<!-- defaults: PLANNER -->` lists parameters (first column, in backticks) whose
   default column must equal `vomcts planners` (and Python's `vomcts.planners()` when importable);
   `<!-- defaults: PLANNER, all -->` also requires every parameter of PLANNER to be listed;
+- a table after `<!-- generated: COMMAND -->` is what COMMAND prints (`--regenerate` rewrites it);
 - the plugin ABI version docs/sdk.md says 0.2.0 ships is kPluginAbiVersion of core/plugin.hpp.
 
-Usage: run_docs.py --source DIR --build DIR [--vomcts BIN] [FILE.md ...] [--list | --defaults-table PLANNER]
+Usage: run_docs.py --source DIR --build DIR [--vomcts BIN] [FILE.md ...] [--list | --regenerate | --defaults-table PLANNER]
 Exit 0 when everything passes; each failure names file:line and what differs.
 """
 import argparse
@@ -284,6 +285,39 @@ def check_defaults(rel, lines, cli, py):
     return errors, tables
 
 
+GENERATED = re.compile(r"^<!--\s*generated:\s*(.+?)\s*-->$")
+"""`<!-- generated: COMMAND -->`: the table after it is COMMAND's output (run from the checkout's root)."""
+
+
+def generated_tables(source, rel, lines, regenerate):
+    """Compares (or, with regenerate, rewrites) every table after a generated: marker; returns errors."""
+    errors, out, n = [], [], 0
+    while n < len(lines):
+        out.append(lines[n])
+        m = GENERATED.match(lines[n].strip())
+        n += 1
+        if not m:
+            continue
+        start = n
+        while n < len(lines) and lines[n].startswith("|"):
+            n += 1
+        r = subprocess.run(["bash", "-c", m.group(1)], cwd=source, capture_output=True, text=True)
+        if r.returncode != 0:
+            errors.append(f"{rel}:{start}: '{m.group(1)}' failed ({r.returncode})\n{indent(r.stderr)}")
+            out.extend(lines[start:n])
+            continue
+        made = r.stdout.rstrip("\n").split("\n")
+        if made != lines[start:n]:
+            errors.append(f"{rel}:{start + 1}: the table differs from what '{m.group(1)}' prints "
+                          f"(run_docs.py --regenerate {rel} rewrites it)")
+        out.extend(made if regenerate else lines[start:n])
+    if regenerate and out != lines:
+        with open(os.path.join(source, rel), "w", encoding="utf-8") as f:
+            f.write("\n".join(out))
+        return []
+    return errors
+
+
 def check_abi(source):
     with open(os.path.join(source, "core/plugin.hpp"), encoding="utf-8") as f:
         m = re.search(r"kPluginAbiVersion\s*=\s*(\d+)", f.read())
@@ -408,6 +442,8 @@ def main():
     ap.add_argument("--vomcts", help="default: BUILD/tools/vomcts")
     ap.add_argument("--python-path", help="default: BUILD/python when it holds the package")
     ap.add_argument("--list", action="store_true", help="list the blocks and whether they run; run nothing")
+    ap.add_argument("--regenerate", action="store_true",
+                    help="rewrite the tables after <!-- generated: ... --> markers in place; run nothing else")
     ap.add_argument("--defaults-table", metavar="PLANNER",
                     help="print PLANNER's parameters as a checked markdown table (to paste into a page); run nothing")
     ap.add_argument("files", nargs="*", help="markdown files relative to the source (default: all)")
@@ -430,22 +466,27 @@ def main():
     if a.defaults_table:
         print(defaults_table(vomcts, env, a.defaults_table))
         return 0
-    cli = None if a.list else planner_defaults(vomcts, env)
-    py = None if a.list else python_defaults(python_path)
+    quiet = a.list or a.regenerate
+    cli = None if quiet else planner_defaults(vomcts, env)
+    py = None if quiet else python_defaults(python_path)
 
     errors, ran, not_run, links, tables = [], [], [], 0, 0
-    if not a.list and not a.files:
+    if not quiet and not a.files:
         errors += check_abi(source)
     with tempfile.TemporaryDirectory(prefix="vomcts_docs_") as tmp:
         for n, rel in enumerate(files):
             with open(os.path.join(source, rel), encoding="utf-8") as f:
                 lines = f.read().split("\n")
+            if a.regenerate:
+                generated_tables(source, rel, lines, True)
+                continue
             blocks = parse_blocks(rel, lines)
             if not a.list:
                 e, c = check_links(source, rel, lines, has_shared)
                 errors += e
                 links += c
                 errors += check_tables(rel, lines)
+                errors += generated_tables(source, rel, lines, False)
                 e, c = check_defaults(rel, lines, cli, py)
                 errors += e
                 tables += c
