@@ -82,6 +82,9 @@ add_test(NAME docs
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py --source ${PROJECT_SOURCE_DIR}
                  --build ${PROJECT_BINARY_DIR} --vomcts $<TARGET_FILE:vomcts>)
 set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 300)
+if(VOMCTS_SANITIZE)  # the same examples, 5-10 times slower
+  set_tests_properties(docs PROPERTIES TIMEOUT 900 ENVIRONMENT VOMCTS_DOCS_TIMEOUT_SCALE=8)
+endif()
 
 # The Python package (python/, docs/python.md): pytest with the interpreter
 # the extension was built for, and the two examples at quick settings.

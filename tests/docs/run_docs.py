@@ -37,6 +37,9 @@ NOT_RUN_NOTE = "# not run by the docs test:"
 BLOCK_TIMEOUT_S = 60
 """Default limit per executed block (seconds); a block may set `timeout=N` in its info string."""
 
+TIMEOUT_SCALE = float(os.environ.get("VOMCTS_DOCS_TIMEOUT_SCALE", "1"))
+"""Multiplies every limit: the sanitizer build (tests/CMakeLists.txt) runs the same blocks several times slower."""
+
 DURATION = re.compile(r"(?<![\w.])\d+(?:\.\d+)?(?:e[-+]?\d+)?\s?(?:ms|us|µs|s)\b")
 """A duration in output (0.83 s, 12 ms, 3us): masked on both sides before matching."""
 
@@ -381,7 +384,7 @@ def rewritten_differently(source, checkout, before):
 def run_block(block, checkout, env, source):
     before = file_stamps(checkout)
     cwd = os.path.join(checkout, block.option("cwd", "."))
-    timeout = float(block.option("timeout", BLOCK_TIMEOUT_S))
+    timeout = float(block.option("timeout", BLOCK_TIMEOUT_S)) * TIMEOUT_SCALE
     try:
         r = subprocess.run(["bash", "-e", "-o", "pipefail", "-c", block.text], cwd=cwd, env=env,
                            capture_output=True, text=True, timeout=timeout)
@@ -426,7 +429,8 @@ def run_yaml(block, checkout, vomcts, env, index):
     with open(path, "w", encoding="utf-8") as f:
         f.write(text)
     try:
-        r = subprocess.run(cmd, cwd=checkout, env=env, capture_output=True, text=True, timeout=BLOCK_TIMEOUT_S)
+        r = subprocess.run(cmd, cwd=checkout, env=env, capture_output=True, text=True,
+                       timeout=BLOCK_TIMEOUT_S * TIMEOUT_SCALE)
     finally:
         os.remove(path)   # later blocks of the page see the checkout as it was
     if r.returncode != 0:
