@@ -18,6 +18,8 @@ Reads README.md, docs/*.md and examples/*/README.md and checks, per file:
   default column must equal `vomcts planners` (and Python's `vomcts.planners()` when importable);
   `<!-- defaults: PLANNER, all -->` also requires every parameter of PLANNER to be listed;
 - a table after `<!-- generated: COMMAND -->` is what COMMAND prints (`--regenerate` rewrites it);
+- the defaults of a table after `<!-- scenario-defaults -->` equal what an empty scenario resolves to (the
+  record's header), for every key the record lists;
 - the plugin ABI version docs/sdk.md says 0.2.0 ships is kPluginAbiVersion of core/plugin.hpp.
 
 Usage: run_docs.py --source DIR --build DIR [--vomcts BIN] [FILE.md ...] [--list | --regenerate | --defaults-table PLANNER]
@@ -321,6 +323,80 @@ def generated_tables(source, rel, lines, regenerate):
     return errors
 
 
+def resolved_defaults(vomcts, env, tmp):
+    """The scenario an empty file resolves to, flattened: {"robot.radius": 0.3, ...} (from a record's header)."""
+    import json
+    empty, record = os.path.join(tmp, "empty.yaml"), os.path.join(tmp, "empty.json")
+    with open(empty, "w", encoding="utf-8") as f:
+        f.write("{}\n")
+    subprocess.run([vomcts, "run", empty, "--planner", "stop", "--max-steps", "1", "--out", record],
+                   capture_output=True, env=env, check=True)
+    with open(record, encoding="utf-8") as f:
+        scenario = json.load(f)["header"]["scenario"]
+    flat = {}
+
+    def walk(prefix, node):
+        for k, v in node.items():
+            if isinstance(v, dict):
+                walk(prefix + k + ".", v)
+            else:
+                flat[prefix + k] = v
+    walk("", scenario)
+    return flat
+
+
+def documented_value(text):
+    """A default as the key table writes it (10, -0.1, true, code, [1, 1], pi/8, ""), or None if it is prose."""
+    import json
+    import math
+    text = text.strip()
+    if text == '""':
+        return ""
+    m = re.fullmatch(r"pi/(\d+)", text)
+    if m:
+        return math.pi / int(m.group(1))
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text if re.fullmatch(r"[a-z_]+", text) else None
+
+
+def check_scenario_defaults(rel, lines, resolved):
+    """The rows of a table after `<!-- scenario-defaults -->` against what an empty scenario resolves to:
+    every key the record's resolved scenario has must carry the documented default. Returns (errors, keys)."""
+    errors, checked = [], 0
+    for n, line in enumerate(lines, 1):
+        if line.strip() != "<!-- scenario-defaults -->":
+            continue
+        k = n
+        while k < len(lines) and not lines[k].startswith("|"):
+            k += 1
+        header = cells(lines[k])
+        col = [c.strip() for c in header].index("default")
+        k += 2
+        while k < len(lines) and lines[k].startswith("|"):
+            row = cells(lines[k])
+            keys, first = [], None
+            for name in re.findall(r"`([^`]+)`", row[0]):
+                if name.startswith(".") and first:
+                    name = first.rsplit(".", 1)[0] + name
+                first = first or name
+                keys.append(name)
+            values = [row[col].strip()] if len(keys) == 1 else row[col].strip().split(", ")
+            for key, value in zip(keys, values if len(values) == len(keys) else []):
+                want = documented_value(value)
+                if key in resolved and want is not None:
+                    checked += 1
+                    got = resolved[key]
+                    same = abs(got - want) < 1e-12 if isinstance(got, float) and isinstance(want, (int, float)) \
+                        else got == want
+                    if not same:
+                        errors.append(f"{rel}:{k + 1}: {key}: the table says default {value}, an empty scenario "
+                                      f"resolves to {got}")
+            k += 1
+    return errors, checked
+
+
 def check_abi(source):
     with open(os.path.join(source, "core/plugin.hpp"), encoding="utf-8") as f:
         m = re.search(r"kPluginAbiVersion\s*=\s*(\d+)", f.read())
@@ -474,7 +550,7 @@ def main():
     cli = None if quiet else planner_defaults(vomcts, env)
     py = None if quiet else python_defaults(python_path)
 
-    errors, ran, not_run, links, tables = [], [], [], 0, 0
+    errors, ran, not_run, links, tables, scenario_keys = [], [], [], 0, 0, 0
     if not quiet and not a.files:
         errors += check_abi(source)
     with tempfile.TemporaryDirectory(prefix="vomcts_docs_") as tmp:
@@ -490,6 +566,10 @@ def main():
                 errors += e
                 links += c
                 errors += check_tables(rel, lines)
+                if any(l.strip() == "<!-- scenario-defaults -->" for l in lines):
+                    e, c = check_scenario_defaults(rel, lines, resolved_defaults(vomcts, env, tmp))
+                    errors += e
+                    scenario_keys += c
                 errors += generated_tables(source, rel, lines, False)
                 e, c = check_defaults(rel, lines, cli, py)
                 errors += e
@@ -527,7 +607,7 @@ def main():
     for b, why in not_run:
         print(f"not run  {b.where()} {b.lang}: {why}")
     print(f"docs: {len(ran)} blocks run, {len(not_run)} not run, {links} links, {tables} defaults tables, "
-          f"{len(files)} files")
+          f"{scenario_keys} scenario defaults, {len(files)} files")
     for e in errors:
         print("FAIL " + e, file=sys.stderr)
     return 1 if errors else 0
