@@ -22,7 +22,7 @@ def read(path):
     `success_ci95_lo` and the metric `success`'s) counts by its first occurrence, as a spreadsheet shows it."""
     with open(path, newline="", encoding="utf-8") as f:
         rows = list(csv.reader(f))
-    header, first = rows[0], {}
+    first = {}
     for i, name in enumerate(rows[0]):
         first.setdefault(name, i)
     table = {}

@@ -484,7 +484,7 @@ def indent(text):
     return "\n".join("    " + l for l in text.rstrip("\n").split("\n"))
 
 
-def run_yaml(block, checkout, vomcts, env, index):
+def run_yaml(block, checkout, vomcts, env):
     kind = block.words[0] if block.words else ""
     stem = f"doc_{os.path.basename(block.path).replace('.', '_')}_{block.line}"
     if kind == "spec":
@@ -501,18 +501,19 @@ def run_yaml(block, checkout, vomcts, env, index):
         path = os.path.join(os.path.dirname(base), stem + ".yaml")
         cmd = [vomcts, "test", path]
     else:
-        return None, False
+        return f"{block.where()}: a yaml block runs as `yaml spec`, `yaml scenario` or `yaml expect FILE`"
     with open(path, "w", encoding="utf-8") as f:
         f.write(text)
+    limit = BLOCK_TIMEOUT_S * TIMEOUT_SCALE
     try:
-        r = subprocess.run(cmd, cwd=checkout, env=env, capture_output=True, text=True,
-                       timeout=BLOCK_TIMEOUT_S * TIMEOUT_SCALE)
+        r = subprocess.run(cmd, cwd=checkout, env=env, capture_output=True, text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return f"{block.where()}: did not finish in {limit:g} s"
     finally:
         os.remove(path)   # later blocks of the page see the checkout as it was
     if r.returncode != 0:
-        return f"{block.where()}: {' '.join(os.path.basename(c) if c == vomcts else c for c in cmd[:2])} " \
-               f"failed ({r.returncode})\n{indent(r.stdout + r.stderr)}", True
-    return None, True
+        return f"{block.where()}: vomcts {cmd[1]} failed ({r.returncode})\n{indent(r.stdout + r.stderr)}"
+    return None
 
 
 def main():
@@ -598,7 +599,7 @@ def main():
                 if b.lang == "sh":
                     error = run_block(b, checkout, env, source)
                 else:
-                    error, _ = run_yaml(b, checkout, vomcts, env, n)
+                    error = run_yaml(b, checkout, vomcts, env)
                 ran.append(b)
                 if error:
                     errors.append(error)
