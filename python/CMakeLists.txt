@@ -9,7 +9,7 @@ if(VOMCTS_BUILD_RENDER)
 endif()
 set(VOMCTS_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/vomcts)
 pybind11_add_module(vomcts_python MODULE NO_EXTRAS  # no LTO: a serial LTO link took minutes
-  src/module.cpp src/convert.cpp ${PROJECT_SOURCE_DIR}/tools/run_setup.cpp)
+  src/module.cpp src/convert.cpp src/vector.cpp ${PROJECT_SOURCE_DIR}/tools/run_setup.cpp)
 set_target_properties(vomcts_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${VOMCTS_PYTHON_DIR})
 target_include_directories(vomcts_python PRIVATE ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,7 @@ PACKAGES=(
   dpkg-dev            # cpack -G DEB: dpkg-shlibdeps derives the Depends
   pybind11-dev python3-dev python3-numpy  # the vomcts Python package (python/)
   python3-pytest      # its tests (tests/python)
+  python3-cloudpickle python3-typing-extensions  # what ../shared/third_party/gymnasium imports (its tests run in tests/python)
   python3-setuptools python3-pip python3-venv  # pip install --no-build-isolation . into a venv
 )
 

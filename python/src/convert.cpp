@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "sim/world.hpp"
@@ -72,71 +74,109 @@ py::object json_to_python(const json& j) {
   return py::none();
 }
 
-template <typename T>
-py::array_t<T> scalar(T value) {
-  py::array_t<T> a = array<T>({});
-  *a.mutable_data() = value;
-  return a;
-}
-
 double number_at(const py::handle& obs, const char* key) {
   return py::cast<double>(obs[py::str(key)]);
 }
 
 }  // namespace
 
+namespace {
+
+/// The sources keep_source() kept, by scenario; an entry leaves with its scenario.
+std::mutex& sources_mutex() {
+  static std::mutex* m = new std::mutex;
+  return *m;
+}
+std::unordered_map<const Scenario*, ScenarioSource>& sources() {
+  static auto* table = new std::unordered_map<const Scenario*, ScenarioSource>;
+  return *table;
+}
+
+}  // namespace
+
+ScenarioPtr keep_source(Scenario scenario, ScenarioSource source) {
+  auto* owned = new Scenario(std::move(scenario));
+  {
+    const std::lock_guard<std::mutex> lock(sources_mutex());
+    sources()[owned] = std::move(source);
+  }
+  return ScenarioPtr(owned, [](Scenario* s) {
+    {
+      const std::lock_guard<std::mutex> lock(sources_mutex());
+      sources().erase(s);
+    }
+    delete s;
+  });
+}
+
+std::optional<ScenarioSource> scenario_source(const Scenario& scenario) {
+  const std::lock_guard<std::mutex> lock(sources_mutex());
+  const auto it = sources().find(&scenario);
+  if (it == sources().end()) return std::nullopt;
+  return it->second;
+}
+
 int default_capacity(const Scenario& scenario) {
   const World world(scenario, scenario.episode.seed);
   return static_cast<int>(std::max(world.resolved_obstacles().size(), world.obstacles().size()));
 }
 
+void write_observation(const Snapshot& snap, int capacity, const ObservationRow& row) {
+  const int present = static_cast<int>(snap.obstacles.size());
+  VOMCTS_CHECK(present <= capacity, "observation: ", present, " obstacles present at step ", snap.step,
+               ", more than the capacity ", capacity,
+               " of the obs arrays: pass a larger obstacle_capacity to vomcts.Env");
+  for (int i = 0; i < capacity; ++i) {
+    const bool here = i < present;
+    const ObstacleView* o = here ? &snap.obstacles[static_cast<std::size_t>(i)] : nullptr;
+    row.obstacle_positions[2 * i] = here ? o->position.x() : 0.0;
+    row.obstacle_positions[2 * i + 1] = here ? o->position.y() : 0.0;
+    row.obstacle_radii[i] = here ? o->radius : 0.0;
+    row.obstacle_max_speeds[i] = here ? o->max_speed : 0.0;
+    row.obstacle_ids[i] = here ? o->id : -1;
+    row.obstacle_mask[i] = here;
+  }
+  row.robot_position[0] = snap.robot.position.x();
+  row.robot_position[1] = snap.robot.position.y();
+  *row.robot_heading = snap.robot.heading;
+  *row.robot_speed = snap.robot.speed;
+  *row.robot_turn_rate = snap.robot.turn_rate;
+  row.goal[0] = snap.spec().goal.x();
+  row.goal[1] = snap.spec().goal.y();
+}
+
 py::object make_observation(const Snapshot& snap, const std::shared_ptr<Problem>& problem,
                             int capacity, std::uint64_t episode_seed) {
-  const int present = static_cast<int>(snap.obstacles.size());
-  const int k = capacity > 0 ? capacity : present;
-  VOMCTS_CHECK(present <= k, "observation: ", present, " obstacles present at step ", snap.step,
-               ", more than the capacity ", k,
-               " of the obs arrays: pass a larger obstacle_capacity to vomcts.Env");
+  const int k = capacity > 0 ? capacity : static_cast<int>(snap.obstacles.size());
+  auto robot_position = array<double>({2});
+  auto robot_heading = array<double>({});
+  auto robot_speed = array<double>({});
+  auto robot_turn_rate = array<double>({});
+  auto goal = array<double>({2});
   auto positions = array<double>({k, 2});
   auto radii = array<double>({k});
   auto max_speeds = array<double>({k});
   auto ids = array<std::int64_t>({k});
   auto mask = array<bool>({k});
-  double* p = positions.mutable_data();
-  double* r = radii.mutable_data();
-  double* s = max_speeds.mutable_data();
-  std::int64_t* id = ids.mutable_data();
-  bool* m = mask.mutable_data();
-  for (int i = 0; i < k; ++i) {
-    const bool here = i < present;
-    const ObstacleView* o = here ? &snap.obstacles[static_cast<std::size_t>(i)] : nullptr;
-    p[2 * i] = here ? o->position.x() : 0.0;
-    p[2 * i + 1] = here ? o->position.y() : 0.0;
-    r[i] = here ? o->radius : 0.0;
-    s[i] = here ? o->max_speed : 0.0;
-    id[i] = here ? o->id : -1;
-    m[i] = here;
-  }
-  auto robot_position = array<double>({2});
-  robot_position.mutable_data()[0] = snap.robot.position.x();
-  robot_position.mutable_data()[1] = snap.robot.position.y();
-  auto goal = array<double>({2});
-  goal.mutable_data()[0] = snap.spec().goal.x();
-  goal.mutable_data()[1] = snap.spec().goal.y();
-
+  write_observation(snap, k,
+                    ObservationRow{robot_position.mutable_data(), robot_heading.mutable_data(),
+                                   robot_speed.mutable_data(), robot_turn_rate.mutable_data(),
+                                   goal.mutable_data(), positions.mutable_data(), radii.mutable_data(),
+                                   max_speeds.mutable_data(), ids.mutable_data(), mask.mutable_data()});
   py::object obs = observation_type()();
   obs[key(Key::robot_position)] = robot_position;
-  obs[key(Key::robot_heading)] = scalar(snap.robot.heading);
-  obs[key(Key::robot_speed)] = scalar(snap.robot.speed);
-  obs[key(Key::robot_turn_rate)] = scalar(snap.robot.turn_rate);
+  obs[key(Key::robot_heading)] = robot_heading;
+  obs[key(Key::robot_speed)] = robot_speed;
+  obs[key(Key::robot_turn_rate)] = robot_turn_rate;
   obs[key(Key::goal)] = goal;
   obs[key(Key::obstacle_positions)] = positions;
   obs[key(Key::obstacle_radii)] = radii;
   obs[key(Key::obstacle_max_speeds)] = max_speeds;
   obs[key(Key::obstacle_ids)] = ids;
   obs[key(Key::obstacle_mask)] = mask;
-  obs[key(Key::step)] = scalar<std::int64_t>(snap.step);
-  obs[key(Key::episode_seed)] = scalar<std::uint64_t>(episode_seed);
+  // Not entries: they are not inputs of a policy (Gymnasium's convention puts them in info).
+  obs.attr(key(Key::step)) = py::int_(snap.step);
+  obs.attr(key(Key::episode_seed)) = py::int_(episode_seed);
   obs.attr("problem") = py::cast(problem);
   return obs;
 }
@@ -155,7 +195,11 @@ std::shared_ptr<Problem> observation_problem(const py::handle& obs,
 Snapshot snapshot_from_observation(const py::handle& obs, const Problem& problem) {
   Snapshot snap;
   snap.problem = &problem.spec;
-  snap.step = static_cast<int>(py::cast<std::int64_t>(obs[py::str("step")]));
+  // `step`: an entry (what vomcts.Planner.plan passes) or the attribute an Observation carries.
+  const py::object step = obs.contains(py::str("step")) ? py::reinterpret_borrow<py::object>(obs[py::str("step")])
+                                                         : py::getattr(obs, "step", py::none());
+  VOMCTS_CHECK(!step.is_none(), "plan(obs): no step: pass plan(obs, info) with the info of reset() or step()");
+  snap.step = static_cast<int>(py::cast<std::int64_t>(step));
   snap.robot = problem.robot;
   const auto pos = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
       obs[py::str("robot_position")]);

@@ -6,21 +6,25 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include "convert.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "planners/registry.hpp"
 #include "plugin/loader.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/episode.hpp"
+#include "sim/expectation.hpp"
 #include "sim/record.hpp"
 #include "sim/scenario.hpp"
 #include "sweep/merge.hpp"
 #include "sweep/runner.hpp"
 #include "sweep/spec.hpp"
 #include "tools/run_setup.hpp"
+#include "vector.hpp"
 #ifdef VOMCTS_HAVE_RENDER
 #include "render/gif.hpp"
 #include "render/replay.hpp"
@@ -48,6 +52,17 @@ std::shared_ptr<Problem> problem_of(const Snapshot& snap) {
   return p;
 }
 
+/// The problem of `scenario`'s episode for (seed, max_steps), able to
+/// rebuild itself (pickling).
+std::shared_ptr<Problem> episode_problem(const ScenarioPtr& scenario, const Snapshot& snapshot,
+                                         std::uint64_t seed, int max_steps) {
+  std::shared_ptr<Problem> p = problem_of(snapshot);
+  p->scenario = scenario;
+  p->seed = seed;
+  p->max_steps = max_steps;
+  return p;
+}
+
 /// A Python value as the parameter text the CLI's --set takes.
 std::string param_text(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
@@ -69,18 +84,24 @@ class EnvCore {
       : scenario_(std::move(scenario)),
         capacity_(capacity > 0 ? capacity : default_capacity(*scenario_)) {}
 
-  py::tuple reset(std::optional<std::uint64_t> seed, int max_steps) {
-    seed_ = seed ? *seed : (episode_ ? seed_ + 1 : scenario_->episode.seed);
+  /// Starts the episode `vomcts run --seed seed` runs (the seed policy is
+  /// vomcts.Env's, python/vomcts/__init__.py).
+  py::tuple reset(std::uint64_t seed, int max_steps) {
+    VOMCTS_CHECK(seed <= static_cast<std::uint64_t>(limits::kMaxSeed), "reset(seed=", seed,
+                 "): a seed is an integer in [0, ", limits::kMaxSeed, "], as vomcts run --seed takes");
+    seed_ = seed;
     RunOptions options;
     options.planner_name = "python";
     options.seed = seed_;
     options.max_steps = max_steps;
+    max_steps_ = max_steps;
     episode_.reset();
     episode_ = std::make_unique<Episode>(*scenario_, options);
     snapshot_ = episode_->snapshot();
-    problem_ = problem_of(snapshot_);
+    problem_ = episode_problem(scenario_, snapshot_, seed_, max_steps_);
     py::dict info;
     info["episode_seed"] = seed_;
+    info["step"] = 0;
     info["problem"] = problem_;
     info["max_steps"] = episode_->max_steps();
     return py::make_tuple(observation(), info);
@@ -103,7 +124,8 @@ class EnvCore {
     const bool terminated = event != StepEvent::none;
     const bool truncated = !terminated && episode_->done();
     py::dict info;
-    info["step"] = st->step;
+    info["episode_seed"] = seed_;
+    info["step"] = snapshot_.step;  // the returned observation's step: steps taken so far
     info["event"] = to_string(event);
     info["outcome"] = terminated || truncated ? py::str(to_string(episode_->record().summary.outcome))
                                               : py::object(py::none());
@@ -118,6 +140,19 @@ class EnvCore {
     return py::make_tuple(observation(), st->reward, terminated, truncated, info);
   }
 
+  /// The commands given since reset, as given (a clamped one as requested):
+  /// reset(seed) and these steps rebuild the episode (pickling an Env).
+  std::vector<std::tuple<double, double>> commands() {
+    std::vector<std::tuple<double, double>> out;
+    for (const StepRecord& st : record().steps) {
+      const auto [a, b] = command_numbers(st.requested ? *st.requested : st.action);
+      out.emplace_back(a, b);
+    }
+    return out;
+  }
+
+  std::uint64_t seed() const { return seed_; }
+  int max_steps() const { return max_steps_; }
   py::object observation() const { return make_observation(snapshot_, problem_, capacity_, seed_); }
 
   const EpisodeRecord& record() {
@@ -154,6 +189,7 @@ class EnvCore {
   ScenarioPtr scenario_;
   int capacity_;
   std::uint64_t seed_ = 0;
+  int max_steps_ = 0;  ///< reset's (0: the scenario's)
   std::unique_ptr<Episode> episode_;
   Snapshot snapshot_;
   std::shared_ptr<Problem> problem_;
@@ -294,12 +330,29 @@ ScenarioPtr scenario_from(const py::handle& scenario) {
   if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
     const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
     try {
-      return note_inputs(std::make_shared<Scenario>(cli::load_checked_scenario(path)));
+      // cli::load_checked_scenario's steps, keeping the text for pickling.
+      RegressionFile file = load_regression_file(path);
+      cli::check_planner_blocks(file.scenario, file.cases);
+      const std::string base = std::filesystem::path(path).parent_path().string();
+      return note_inputs(keep_source(std::move(file.scenario),
+                                     ScenarioSource{std::move(file.text), path, base.empty() ? "." : base}));
     } catch (const Error& e) {
       raise_scenario_error(e);
     }
   }
   return scenario.cast<ScenarioPtr>();
+}
+
+/// A scenario from YAML text, checked as Scenario.from_yaml checks it (the
+/// way a pickled scenario comes back).
+ScenarioPtr scenario_from_source(ScenarioSource source) {
+  try {
+    Scenario s = parse_scenario(source.text, source.name, source.base_dir);
+    cli::check_planner_blocks(s, {});
+    return note_inputs(keep_source(std::move(s), std::move(source)));
+  } catch (const Error& e) {
+    raise_scenario_error(e);
+  }
 }
 
 py::dict run_episode_py(const py::handle& scenario_in, const py::object& planner,
@@ -427,6 +480,8 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "vomcts C++ core (episode loop, planners, records, sweeps)";
   m.attr("__version__") = VOMCTS_VERSION;
   m.attr("python_factories") = py::dict();
+  m.attr("MAX_SEED") = limits::kMaxSeed;  // the largest episode seed (vomcts run --seed)
+  bind_vector(m);
 
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -444,13 +499,7 @@ PYBIND11_MODULE(_core, m) {
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& name, const std::string& base_dir) {
-            try {
-              Scenario s = parse_scenario(text, name, base_dir);
-              cli::check_planner_blocks(s, {});
-              return note_inputs(std::make_shared<Scenario>(std::move(s)));
-            } catch (const Error& e) {
-              raise_scenario_error(e);
-            }
+            return scenario_from_source(ScenarioSource{text, name, base_dir});
           },
           py::arg("text"), py::arg("name") = "<yaml>", py::arg("base_dir") = ".",
           "A scenario from YAML text; `name` stands in for the file name in errors.")
@@ -459,7 +508,22 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("max_steps", [](const Scenario& s) { return s.episode.max_steps; })
       .def_property_readonly("dt", [](const Scenario& s) { return s.episode.dt; })
       .def_property_readonly("obstacle_capacity", [](const Scenario& s) { return default_capacity(s); })
-      .def("__repr__", [](const Scenario& s) { return "<vomcts.Scenario " + (s.path.empty() ? "<yaml>" : s.path) + ">"; });
+      .def("__repr__", [](const Scenario& s) { return "<vomcts.Scenario " + (s.path.empty() ? "<yaml>" : s.path) + ">"; })
+      // Immutable from Python: a copy is the same object.
+      .def("__copy__", [](const ScenarioPtr& s) { return s; })
+      .def("__deepcopy__", [](const ScenarioPtr& s, const py::object&) { return s; }, py::arg("memo"))
+      .def(py::pickle(
+          [](const Scenario& s) {
+            const std::optional<ScenarioSource> src = scenario_source(s);
+            if (!src) throw py::type_error("this Scenario was not loaded from a file or text: it cannot be pickled");
+            return py::make_tuple(py::bytes(src->text), src->name, src->base_dir);
+          },
+          [](const py::tuple& t) {
+            if (py::len(t) != 3) throw py::value_error("Scenario.__setstate__: expected (text, name, base_dir)");
+            return scenario_from_source(
+                ScenarioSource{t[0].cast<std::string>(), t[1].cast<std::string>(), t[2].cast<std::string>()});
+          }),
+          "Pickles as its YAML text, name and base folder (playback files are read again from there).");
 
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem", "The static problem of an episode.")
       .def_property_readonly("map_min", [](const Problem& p) { return std::array<double, 2>{p.spec.map.min.x(), p.spec.map.min.y()}; })
@@ -489,14 +553,38 @@ PYBIND11_MODULE(_core, m) {
         s << "<vomcts.Problem " << to_string(p.spec.robot_limits.model) << " goal=(" << p.spec.goal.x() << ", "
           << p.spec.goal.y() << ") dt=" << p.spec.dt << " max_steps=" << p.spec.max_steps << ">";
         return s.str();
-      });
+      })
+      .def("__copy__", [](const std::shared_ptr<Problem>& p) { return p; })
+      .def("__deepcopy__", [](const std::shared_ptr<Problem>& p, const py::object&) { return p; }, py::arg("memo"))
+      .def(py::pickle(
+          [](const Problem& p) {
+            if (!p.scenario)
+              throw py::type_error(
+                  "this Problem was made by the C++ loop for a Python planner: it cannot be pickled "
+                  "(the Problem of an Env can)");
+            return py::make_tuple(p.scenario, p.seed, p.max_steps);
+          },
+          [](const py::tuple& t) {
+            if (py::len(t) != 3) throw py::value_error("Problem.__setstate__: expected (scenario, seed, max_steps)");
+            const auto scenario = t[0].cast<ScenarioPtr>();
+            RunOptions options;
+            options.seed = t[1].cast<std::uint64_t>();
+            options.max_steps = t[2].cast<int>();
+            options.keep_steps = false;
+            const Episode episode(*scenario, options);
+            return episode_problem(scenario, episode.snapshot(), options.seed, options.max_steps);
+          }),
+          "Pickles as (scenario, episode seed, step limit) and is rebuilt from them.");
 
   py::class_<EnvCore>(m, "EnvCore")
       .def(py::init([](const py::object& scenario, int capacity) {
              return std::make_unique<EnvCore>(scenario_from(scenario), capacity);
            }),
            py::arg("scenario"), py::arg("obstacle_capacity") = 0)
-      .def("reset", &EnvCore::reset, py::arg("seed") = py::none(), py::arg("max_steps") = 0)
+      .def("reset", &EnvCore::reset, py::arg("seed"), py::arg("max_steps") = 0)
+      .def("commands", &EnvCore::commands)
+      .def_property_readonly("seed", &EnvCore::seed)
+      .def_property_readonly("max_steps", &EnvCore::max_steps)
       .def("step", &EnvCore::step, py::arg("action"))
       .def("observation", &EnvCore::observation)
       .def("record", [](EnvCore& e) { return record_to_python(e.record()); })

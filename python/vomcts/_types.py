@@ -12,7 +12,9 @@ class ScenarioError(Error):
 
 class Observation(dict):
     """The observation: a plain dict of NumPy arrays (docs/python.md) that
-    also carries the static problem it belongs to as ``obs.problem``, so a
-    planner given only ``obs`` can rebuild the C++ Snapshot."""
+    also carries the static problem it belongs to as ``obs.problem`` and its
+    ``obs.step`` and ``obs.episode_seed`` (attributes, not entries: they are
+    not inputs of a policy), so a planner given only ``obs`` can rebuild the
+    C++ Snapshot and its stream."""
 
-    __slots__ = ("problem",)
+    __slots__ = ("problem", "step", "episode_seed")

@@ -14,7 +14,7 @@ KEYS = {
     "robot_speed": ((), np.float64), "robot_turn_rate": ((), np.float64), "goal": ((2,), np.float64),
     "obstacle_positions": (None, np.float64), "obstacle_radii": (None, np.float64),
     "obstacle_max_speeds": (None, np.float64), "obstacle_ids": (None, np.int64),
-    "obstacle_mask": (None, np.bool_), "step": ((), np.int64), "episode_seed": ((), np.uint64),
+    "obstacle_mask": (None, np.bool_),
 }
 
 
@@ -35,15 +35,15 @@ def test_reset_and_step_types_and_shapes():
     assert k == 40
     obs, info = env.reset(seed=1)
     check_obs(obs, k)
-    assert int(obs["step"]) == 0 and int(obs["episode_seed"]) == 1
+    assert info["step"] == 0 and info["episode_seed"] == 1 and obs.step == 0 and obs.episode_seed == 1
     assert isinstance(info, dict) and info["problem"].robot_radius == pytest.approx(0.3)
     assert env.problem.dt == 1.0 and env.problem.walls.shape[1] == 4
     obs, reward, terminated, truncated, info = env.step((0.3, 0.8))
     check_obs(obs, k)
     assert isinstance(reward, float) and isinstance(terminated, bool) and isinstance(truncated, bool)
-    assert int(obs["step"]) == 1 and info["step"] == 0
+    assert info["step"] == 1 and obs.step == 1 and info["episode_seed"] == 1
     assert {"outcome", "contacts", "executed", "event", "warnings"} <= set(info)
-    assert env.observation_space.contains(obs) or vomcts._spaces is not None
+    assert env.observation_space.contains(obs)
     assert env.action_space.shape == (2,)
 
 
@@ -67,10 +67,11 @@ def test_reset_seed_reproduces_and_seeds_differ():
     h3, _ = rollout(6)
     assert h1 == h2 and all(np.array_equal(a, b) for a, b in zip(t1, t2))
     assert h1 != h3
-    # seed None: the scenario's seed first, then the next one
-    fresh = vomcts.Env(PAPER)
-    assert int(fresh.reset()[0]["episode_seed"]) == fresh.scenario.seed
-    assert int(fresh.reset()[0]["episode_seed"]) == fresh.scenario.seed + 1
+    # seed_sequence="consecutive", seed None: the scenario's seed first, then the next one
+    fresh = vomcts.Env(PAPER, seed_sequence="consecutive")
+    assert fresh.reset()[1]["episode_seed"] == fresh.scenario.seed
+    assert fresh.reset()[1]["episode_seed"] == fresh.scenario.seed + 1
+    assert fresh.reset(seed=40)[1]["episode_seed"] == 40 and fresh.reset()[1]["episode_seed"] == 41
 
 
 def test_terminated_vs_truncated():

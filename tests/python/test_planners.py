@@ -31,17 +31,18 @@ def test_unknown_planner_and_parameter_list_the_known_ones():
 
 def test_plan_fills_last_stats_and_is_reproducible():
     env = vomcts.Env(PAPER)
-    obs, _ = env.reset(seed=1)
+    obs, info = env.reset(seed=1)
     p = vomcts.make_planner("mcts_vo_tree", simulations=50)
     a = p.plan(obs)
     stats = p.last_stats
     assert isinstance(stats["scalars"], dict) and stats["scalars"]
     assert p.plan(obs) == a  # same step, same stream
     assert len(a) == 2 and all(math.isfinite(x) for x in a)
-    plain = dict(obs)  # a plain dict carries no problem: pass it
-    with pytest.raises(ValueError, match="problem"):
+    plain = dict(obs)  # a plain dict carries no step, seed or problem: info and the problem give them
+    with pytest.raises(ValueError, match=r"plan\(obs, info\)"):
         p.plan(plain)
-    assert p.plan(plain, problem=env.problem) == a
+    assert p.plan(plain, info, problem=env.problem) == a
+    assert p.plan(plain, info) == a  # the reset's info carries the problem too
 
 
 class Toward:
@@ -79,7 +80,7 @@ def test_python_planner_in_run_episode(tmp_path):
 
 class Raises:
     def plan(self, obs):
-        if int(obs["step"]) == 3:
+        if obs.step == 3:
             raise RuntimeError("planner broke at step 3")
         return 0.0, 0.0
 
