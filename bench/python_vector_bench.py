@@ -39,12 +39,23 @@ def env_fn():
     return vomcts.Env(PAPER, action_format="normalized")
 
 
+def full_length_seeds(count, steps):
+    """The first `count` seeds whose constant-command episode lasts `steps`
+    steps, so that both loops below step the same episodes, without resets."""
+    seeds, seed = [], 0
+    while len(seeds) < count:
+        if vomcts._core.bench_world_steps(PAPER, [seed], steps, 0.0, 0.0)[0] == steps:
+            seeds.append(seed)
+        seed += 1
+    return seeds
+
+
 def overhead_us(num_envs, steps_per_episode, reps):
     """us per sub-env step of VectorEnv(threads=1) above the C++ loop of the same episodes."""
-    seeds = list(range(num_envs))
+    seeds = full_length_seeds(num_envs, steps_per_episode)
     out = []
     for _ in range(reps):
-        envs = vomcts.VectorEnv(PAPER, num_envs, threads=1, max_steps=steps_per_episode)
+        envs = vomcts.VectorEnv(PAPER, num_envs, threads=1, max_steps=steps_per_episode + 1)
         envs.reset(seed=seeds)
         action = np.zeros((num_envs, 2))
         t0 = time.perf_counter()

@@ -92,20 +92,38 @@ def load_plugins(paths):
     _core.load_plugins([os.fspath(p) for p in paths])
 
 
+class _CallablePlanner:
+    """A plain callable obs -> (a, b) as a planner object (run_episode)."""
+
+    def __init__(self, fn):
+        self.plan = fn
+        self.name = getattr(fn, "__name__", type(fn).__name__)
+
+
 def run_episode(scenario, planner=None, *, seed=None, params=None, record=None, gif=None,
                 max_steps=None, overlays="", obstacle_capacity=None, **param_values):
     """Runs one episode in the C++ loop and returns its summary (a dict with
     ``outcome``, ``steps``, ``hash``, ``metrics``, ...).
 
-    ``planner`` is a registry name (parameters as ``params=`` or keywords;
-    None: the scenario's planner, as `vomcts run` without --planner) or any
-    object with ``plan(obs) -> (a, b)`` and optional ``reset(problem)``.
-    ``record`` / ``gif``: paths written when the episode completes (both or
-    neither; a planner that raises leaves no file)."""
+    ``planner`` is a registry name (parameters as ``params=`` or keywords,
+    not the same one in both; None: the scenario's planner, as `vomcts run`
+    without --planner), any object with ``plan(obs) -> (a, b)`` and optional
+    ``reset(problem)``, or a plain callable ``obs -> (a, b)``. ``seed``: an
+    integer in [0, MAX_SEED] (None: the scenario's). ``record`` / ``gif``:
+    paths written when the episode completes (both or neither; a planner
+    that raises leaves no file)."""
+    from ._env import check_seed
+    both = sorted(set(params or {}) & set(param_values))
+    if both:
+        raise ValueError(f"run_episode: {both} given both in params= and as keyword arguments")
     merged = dict(params or {})
     merged.update(param_values)
+    if seed is not None:
+        seed = check_seed(seed)
+    if planner is not None and not isinstance(planner, str) and not hasattr(planner, "plan") and callable(planner):
+        planner = _CallablePlanner(planner)
     return _core.run_episode(
-        scenario if isinstance(scenario, Scenario) else os.fspath(scenario), planner, merged, seed,
+        scenario if isinstance(scenario, Scenario) else find_scenario(scenario), planner, merged, seed,
         int(max_steps or 0), os.fspath(record) if record else "", os.fspath(gif) if gif else "",
         overlays, int(obstacle_capacity or 0))
 
