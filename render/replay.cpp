@@ -89,6 +89,7 @@ SceneOptions scene_options(const EpisodeRecord& record, const RenderOptions& o) 
   SceneOptions s;
   s.overlays = o.overlays;
   s.obstacle_trail_steps = o.obstacle_trail_steps;
+  if (!o.header) s.header_px = 0;
   // The robot's limits are not in the record's world block; the resolved
   // scenario carries them. Without them the paper's values stand (§3, §5).
   scenario_number(record.scenario, {"robot", "max_speed"}, s.robot_max_speed);

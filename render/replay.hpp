@@ -26,6 +26,8 @@ struct RenderOptions {
   /// averaged into one pixel. 1 (the default) is off: every pixel is one of
   /// the colours drawn and GIF palettes stay exact.
   int antialias = 1;
+  /// false: no text header (the map fills the frame; small frames for RL, down to 64 px).
+  bool header = true;
 };
 
 /// Parses "vo,tree,radii,trails,contacts" (any subset, any order; "all";

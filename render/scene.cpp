@@ -114,7 +114,7 @@ class SceneDrawer {
     if (on(Overlay::vo) && f_.plan && f_.plan->stats.vo_computed) vo_arcs();
     if (on(Overlay::tree) && f_.plan) root_actions();
     contact_points();
-    header();
+    if (o_.header_px > 0) header();
   }
 
  private:

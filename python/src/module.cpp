@@ -160,22 +160,23 @@ class EnvCore {
     return episode_->record();
   }
 
-  py::array_t<std::uint8_t> render(int width, int height, const std::string& overlays) {
+  py::array_t<std::uint8_t> render(int width, int height, const std::string& overlays, bool header) {
 #ifdef VOMCTS_HAVE_RENDER
     const EpisodeRecord& r = record();
     render::RenderOptions options;
     options.width = width;
     options.height = height;
     options.overlays = render::parse_overlays(overlays);
+    options.header = header;
     if (!renderer_ || renderer_->options().width != width || renderer_->options().height != height ||
-        renderer_->options().overlays != options.overlays)
+        renderer_->options().overlays != options.overlays || renderer_->options().header != header)
       renderer_ = std::make_unique<render::ReplayRenderer>(options);
     const render::Image& image = renderer_->frame(r, render::frame_count(r) - 1);
     py::array_t<std::uint8_t> out({image.height, image.width, 3});
     std::memcpy(out.mutable_data(), image.rgb.data(), image.rgb.size());
     return out;
 #else
-    (void)width, (void)height, (void)overlays;
+    (void)width, (void)height, (void)overlays, (void)header;
     throw Error("render(): vomcts was built without the renderer (VOMCTS_BUILD_RENDER=OFF)");
 #endif
   }
@@ -594,7 +595,8 @@ PYBIND11_MODULE(_core, m) {
       })
       .def("episode_hash", [](EnvCore& e) { return hash_hex(e.record().summary.hash); })
       .def("summary", [](EnvCore& e) { return summary_to_python(e.record()); })
-      .def("render", &EnvCore::render, py::arg("width") = 640, py::arg("height") = 640, py::arg("overlays") = "")
+      .def("render", &EnvCore::render, py::arg("width") = 640, py::arg("height") = 640, py::arg("overlays") = "",
+           py::arg("header") = true)
       .def_property_readonly("capacity", &EnvCore::capacity)
       .def_property_readonly("problem", &EnvCore::problem)
       .def_property_readonly("done", &EnvCore::done);

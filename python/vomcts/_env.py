@@ -268,8 +268,8 @@ class Env(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1}
 
     def __init__(self, scenario, *, render_mode=None, max_steps=None, obstacle_capacity=None,
-                 render_size=(640, 640), overlays="", seed_sequence="random", obs_format="dict",
-                 dtype=np.float64, action_format="native", max_episode_steps=None):
+                 render_size=(640, 640), overlays="", render_header=True, seed_sequence="random",
+                 obs_format="dict", dtype=np.float64, action_format="native", max_episode_steps=None):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         check_choice("seed_sequence", seed_sequence, SEED_SEQUENCES)
@@ -287,14 +287,15 @@ class Env(_EnvBase):
         self._max_steps = int(max_steps or max_episode_steps or 0)
         self._render_size = tuple(render_size)
         self._overlays = overlays
+        self._render_header = bool(render_header)
         self._seed_sequence = seed_sequence
         self._obs_format = obs_format
         self._dtype = dtype
         self._action_format = action_format
         self._settings = dict(render_mode=render_mode, max_steps=self._max_steps or None,
                               obstacle_capacity=obstacle_capacity, render_size=self._render_size,
-                              overlays=overlays, seed_sequence=seed_sequence, obs_format=obs_format,
-                              dtype=dtype.name, action_format=action_format)
+                              overlays=overlays, render_header=self._render_header, seed_sequence=seed_sequence,
+                              obs_format=obs_format, dtype=dtype.name, action_format=action_format)
         self._core = _core.EnvCore(scenario, int(obstacle_capacity or 0))
         # The spaces need the static problem: it is that of the scenario's seed.
         self._core.reset(scenario.seed, 1)
@@ -380,14 +381,15 @@ class Env(_EnvBase):
 
     # ------------------------------------------------------------ rendering
 
-    def render(self):
+    def render(self, header=None):
         """The current state as an H x W x 3 uint8 array (the OSMesa renderer,
         the same scene and overlays as `vomcts run --gif`); render_size is
-        (W, H)."""
+        (W, H), from 64 px. ``header=False`` (or ``render_header=False``):
+        no text header, the map fills the frame (a header needs 84 px)."""
         if self.render_mode != "rgb_array":
             return None
         w, h = self._render_size
-        return self._core.render(w, h, self._overlays)
+        return self._core.render(w, h, self._overlays, self._render_header if header is None else bool(header))
 
     def close(self):
         pass

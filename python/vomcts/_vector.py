@@ -49,8 +49,12 @@ class VectorEnv(_VectorBase):
         check_choice("obs_format", obs_format, OBS_FORMATS)
         check_choice("action_format", action_format, ACTION_FORMATS)
         num_envs = int(num_envs)
+        if num_envs < 1:
+            raise _core_error(f"VectorEnv: num_envs must be at least 1, got {num_envs}")
         if threads is None:
             threads = min(num_envs, os.cpu_count() or 1)
+        if int(threads) < 1:
+            raise _core_error(f"VectorEnv: threads must be at least 1, got {threads}")
         scenario = load_scenario(scenario)
         # One Env gives the spaces and the settings' checks (the same code as a single env).
         template = Env(scenario, max_steps=max_steps, max_episode_steps=max_episode_steps,

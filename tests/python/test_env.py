@@ -190,3 +190,21 @@ def test_gymnasium_path():
     env = gym.make("vomcts/Paper-v0")
     obs, _ = env.reset(seed=1)
     assert env.observation_space.contains(obs)
+
+
+def test_render_without_header_down_to_64_px():
+    env = vomcts.Env(PAPER, render_mode="rgb_array", render_size=(64, 64))
+    env.reset(seed=1)
+    with pytest.raises(vomcts.Error, match="too small for a header"):
+        env.render()  # the text header needs 84 px
+    frame = env.render(header=False)
+    assert frame.shape == (64, 64, 3) and frame.dtype == np.uint8
+    small = vomcts.Env(PAPER, render_mode="rgb_array", render_size=(96, 64), render_header=False)
+    small.reset(seed=1)
+    assert small.render().shape == (64, 96, 3)  # render_size is (W, H), the frame (H, W, 3)
+    big = vomcts.Env(PAPER, render_mode="rgb_array", render_size=(160, 160))
+    big.reset(seed=1)
+    with_header, without = big.render(), big.render(header=False)
+    header_rows = with_header[:40]
+    assert (header_rows == header_rows[0, 0]).mean() > 0.8  # the header strip: mostly its background
+    assert not np.array_equal(with_header, without)

@@ -371,3 +371,24 @@ def test_make_vec_uses_the_native_vector_env():
         vector_rollout(async_envs, 50)
     finally:
         async_envs.close()
+
+
+def test_native_vector_env_bad_input():
+    envs = vomcts.VectorEnv(str(PAPER), 2, threads=2)
+    with pytest.raises(vomcts.Error, match="before reset"):
+        envs.step(np.zeros((2, 2)))
+    envs.reset(seed=1)
+    with pytest.raises(ValueError, match=r"shape \(2, 2\)"):
+        envs.step(np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="env 1 must be finite"):
+        envs.step(np.array([[0.1, 0.0], [np.nan, 0.0]]))
+    with pytest.raises(ValueError, match="2 seeds expected"):
+        envs.reset(seed=[1, 2, 3])
+    with pytest.raises(ValueError, match="seed must be an integer"):
+        envs.reset(seed=vomcts.MAX_SEED)  # sub-env 1 would get MAX_SEED + 1
+    with pytest.raises(vomcts.Error, match="num_envs must be at least 1"):
+        vomcts.VectorEnv(str(PAPER), 0)
+    with pytest.raises(TypeError, match="does not pickle"):
+        pickle.dumps(envs)
+    obs, *_ = envs.step(np.zeros((2, 2)))  # still usable after the refusals
+    assert obs["robot_position"].shape == (2, 2)
