@@ -23,7 +23,7 @@ def main():
     terminated = truncated = False
     total = 0.0
     while not (terminated or truncated):
-        action = planner.plan(obs)  # or env.action_space.sample()
+        action = planner.plan(obs, info)  # or env.action_space.sample()
         obs, reward, terminated, truncated, info = env.step(action)
         total += reward
         frames.append(env.render())

@@ -26,6 +26,8 @@ MAX_OBSTACLE_ID = 2**31 - 1
 #: How the next episode seed is chosen by reset() without a seed.
 SEED_SEQUENCES = ("random", "consecutive")
 OBS_FORMATS = ("dict", "flat")
+#: The frame of goal and obstacle positions: the map's, or the robot's (x ahead, y to its left).
+OBS_FRAMES = ("world", "egocentric")
 ACTION_FORMATS = ("native", "normalized")
 #: The dict observation's float entries, in the flat layout's order of the robot part.
 _ROBOT_KEYS = ("robot_position", "robot_heading", "robot_speed", "robot_turn_rate", "goal")
@@ -129,7 +131,7 @@ def position_bounds(problem, margin=0.0):
     return lo, hi
 
 
-def dict_observation_space(problem, capacity, dtype=np.float64):
+def dict_observation_space(problem, capacity, dtype=np.float64, frame="world"):
     """The Dict space of the dict observation (docs/python.md has the
     table); finite bounds wherever the problem states them."""
     k = capacity
@@ -150,7 +152,30 @@ def dict_observation_space(problem, capacity, dtype=np.float64):
         "obstacle_ids": _box(-1, MAX_OBSTACLE_ID, (k,), np.int64),
         "obstacle_mask": _box(0, 1, (k,), np.bool_),
     }
+    if frame == "egocentric":  # relative to the robot: within the widened map's diagonal
+        reach = float(np.hypot(*(r_hi - r_lo)))
+        spaces["goal"] = _box(-reach, reach, (2,), dtype)
+        spaces["obstacle_positions"] = _box(-reach, reach, (k, 2), dtype)
     return (_spaces.Dict if _spaces else Dict)(spaces)
+
+
+def to_egocentric(obs):
+    """`obs` (a dict observation, or a batch with a leading axis) with goal
+    and obstacle positions in the robot's frame: x ahead, y to its left, m.
+    Padding stays (0, 0)."""
+    p = np.asarray(obs["robot_position"], dtype=np.float64)
+    h = np.asarray(obs["robot_heading"], dtype=np.float64)
+    c, s = np.cos(h)[..., None], np.sin(h)[..., None]
+
+    def rotate(d):
+        return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+    out = dict(obs) if not hasattr(obs, "problem") else obs
+    out["goal"] = rotate((np.asarray(obs["goal"]) - p)[..., None, :])[..., 0, :]
+    rel = np.asarray(obs["obstacle_positions"]) - p[..., None, :]
+    ego = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], axis=-1)
+    out["obstacle_positions"] = np.where(np.asarray(obs["obstacle_mask"])[..., None], ego, 0.0)
+    return out
 
 
 def flat_bounds(dict_space, capacity):
@@ -182,6 +207,19 @@ def flatten_observation(obs, dtype):
                             np.asarray(obs["obstacle_max_speeds"])[..., None],
                             np.asarray(obs["obstacle_mask"])[..., None]], axis=-1)
     return np.concatenate(robot + [slots.reshape(batch + (-1,))], axis=-1).astype(dtype, copy=False)
+
+
+def shape_observation(obs, frame, obs_format, dtype):
+    """The observation the options ask for, from the C++ dict (float64,
+    world frame); a batch keeps its leading axis."""
+    if frame == "egocentric":
+        obs = to_egocentric(obs)
+    if obs_format == "flat":
+        return flatten_observation(obs, dtype)
+    if dtype != np.float64:
+        for key in _ROBOT_KEYS + ("obstacle_positions", "obstacle_radii", "obstacle_max_speeds"):
+            obs[key] = np.asarray(obs[key]).astype(dtype)
+    return obs
 
 
 def native_action_space(problem):
@@ -269,12 +307,14 @@ class Env(_EnvBase):
 
     def __init__(self, scenario, *, render_mode=None, max_steps=None, obstacle_capacity=None,
                  render_size=(640, 640), overlays="", render_header=True, seed_sequence="random",
-                 obs_format="dict", dtype=np.float64, action_format="native", max_episode_steps=None):
+                 obs_format="dict", dtype=np.float64, action_format="native", obs_frame="world",
+                 max_episode_steps=None):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         check_choice("seed_sequence", seed_sequence, SEED_SEQUENCES)
         check_choice("obs_format", obs_format, OBS_FORMATS)
         check_choice("action_format", action_format, ACTION_FORMATS)
+        check_choice("obs_frame", obs_frame, OBS_FRAMES)
         dtype = np.dtype(dtype)
         if dtype not in (np.float32, np.float64):
             raise ValueError(f"dtype must be float32 or float64, got {dtype}")
@@ -292,15 +332,17 @@ class Env(_EnvBase):
         self._obs_format = obs_format
         self._dtype = dtype
         self._action_format = action_format
+        self._obs_frame = obs_frame
         self._settings = dict(render_mode=render_mode, max_steps=self._max_steps or None,
                               obstacle_capacity=obstacle_capacity, render_size=self._render_size,
                               overlays=overlays, render_header=self._render_header, seed_sequence=seed_sequence,
-                              obs_format=obs_format, dtype=dtype.name, action_format=action_format)
+                              obs_format=obs_format, dtype=dtype.name, action_format=action_format,
+                              obs_frame=obs_frame)
         self._core = _core.EnvCore(scenario, int(obstacle_capacity or 0))
         # The spaces need the static problem: it is that of the scenario's seed.
         self._core.reset(scenario.seed, 1)
         problem = self._core.problem
-        self._dict_space = dict_observation_space(problem, self._core.capacity, dtype)
+        self._dict_space = dict_observation_space(problem, self._core.capacity, dtype, obs_frame)
         if obs_format == "flat":
             low, high = flat_bounds(self._dict_space, self._core.capacity)
             self.observation_space = _box(low, high, low.shape, dtype)
@@ -372,12 +414,7 @@ class Env(_EnvBase):
 
     def _shape(self, obs):
         self._heading = float(obs["robot_heading"])
-        if self._obs_format == "flat":
-            return flatten_observation(obs, self._dtype)
-        if self._dtype != np.float64:
-            for key in _ROBOT_KEYS + ("obstacle_positions", "obstacle_radii", "obstacle_max_speeds"):
-                obs[key] = obs[key].astype(self._dtype)
-        return obs
+        return shape_observation(obs, self._obs_frame, self._obs_format, self._dtype)
 
     # ------------------------------------------------------------ rendering
 

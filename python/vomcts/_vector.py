@@ -7,8 +7,8 @@ import os
 import numpy as np
 
 from . import _core
-from ._env import (_OBS_ARRAY_KEYS, ACTION_FORMATS, OBS_FORMATS, SEED_SEQUENCES, Env, _gym, check_choice,
-                   check_seed, denormalize_action, draw_seed, flatten_observation, load_scenario)
+from ._env import (_OBS_ARRAY_KEYS, Env, _gym, check_seed, denormalize_action, draw_seed, load_scenario,
+                   shape_observation)
 
 #: The names of the outcome codes VectorCore writes (sim/record.hpp's Outcome order).
 OUTCOMES = ("success", "collision", "out_of_bounds", "timeout", "invalid_action")
@@ -42,12 +42,9 @@ class VectorEnv(_VectorBase):
 
     def __init__(self, scenario, num_envs=1, *, threads=None, max_steps=None, max_episode_steps=None,
                  obstacle_capacity=None, seed_sequence="random", obs_format="dict", dtype=np.float64,
-                 action_format="native", copy=True, render_mode=None):
+                 action_format="native", obs_frame="world", copy=True, render_mode=None):
         if render_mode is not None:
             raise ValueError(f"VectorEnv draws nothing: render_mode must be None, got {render_mode!r}")
-        check_choice("seed_sequence", seed_sequence, SEED_SEQUENCES)
-        check_choice("obs_format", obs_format, OBS_FORMATS)
-        check_choice("action_format", action_format, ACTION_FORMATS)
         num_envs = int(num_envs)
         if num_envs < 1:
             raise _core_error(f"VectorEnv: num_envs must be at least 1, got {num_envs}")
@@ -59,7 +56,7 @@ class VectorEnv(_VectorBase):
         # One Env gives the spaces and the settings' checks (the same code as a single env).
         template = Env(scenario, max_steps=max_steps, max_episode_steps=max_episode_steps,
                        obstacle_capacity=obstacle_capacity, seed_sequence=seed_sequence, obs_format=obs_format,
-                       dtype=dtype, action_format=action_format)
+                       dtype=dtype, action_format=action_format, obs_frame=obs_frame)
         self.scenario = scenario
         self.problem = template.problem
         self.num_envs = num_envs
@@ -74,6 +71,7 @@ class VectorEnv(_VectorBase):
         self._obs_format = obs_format
         self._dtype = np.dtype(dtype)
         self._action_format = action_format
+        self._obs_frame = obs_frame
         self._copy = bool(copy)
         self._core = _core.VectorCore(scenario, num_envs, template.obstacle_capacity, int(threads),
                                       template._max_steps)
@@ -151,16 +149,10 @@ class VectorEnv(_VectorBase):
 
     def _observation(self):
         a = self._arrays
-        if self._obs_format == "flat":
-            return flatten_observation(a, self._dtype)
-        obs = {}
-        for key in _OBS_ARRAY_KEYS:
-            x = a[key]
-            if x.dtype == np.float64 and self._dtype != np.float64:
-                obs[key] = x.astype(self._dtype)
-            else:
-                obs[key] = x.copy() if self._copy else x
-        return obs
+        if self._obs_format == "dict" and self._obs_frame == "world" and self._dtype == np.float64:
+            return {key: a[key].copy() if self._copy else a[key] for key in _OBS_ARRAY_KEYS}
+        return shape_observation({key: a[key].copy() for key in _OBS_ARRAY_KEYS}, self._obs_frame,
+                                 self._obs_format, self._dtype)
 
     def _info(self, ended):
         a = self._arrays

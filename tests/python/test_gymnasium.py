@@ -122,8 +122,9 @@ def test_space_samples_lie_in_the_space(obs_format):
 
 @pytest.mark.parametrize("path", scenario_params())
 def test_every_observation_lies_in_the_space(path):
-    for obs_format, dtype in (("dict", np.float64), ("flat", np.float32)):
-        env = vomcts.Env(path, obs_format=obs_format, dtype=dtype)
+    for obs_format, dtype, frame in (("dict", np.float64, "world"), ("flat", np.float32, "world"),
+                                     ("dict", np.float32, "egocentric")):
+        env = vomcts.Env(path, obs_format=obs_format, dtype=dtype, obs_frame=frame)
         trace, _, _ = rollout(env, seed=1, steps=1500)
         outside = [i for i, obs in enumerate(trace) if not env.observation_space.contains(obs)]
         assert not outside, (path.name, obs_format, outside[:3], trace[outside[0]] if outside else None)
@@ -149,6 +150,25 @@ def test_flat_layout():
     slots = flat[7:].reshape(k, 5)
     assert np.allclose(slots[:, :2], obs["obstacle_positions"]) and np.allclose(slots[:, 2], obs["obstacle_radii"])
     assert np.array_equal(slots[:, 4] == 1.0, obs["obstacle_mask"])
+
+
+def test_egocentric_frame():
+    ego, world = vomcts.Env(PAPER, obs_frame="egocentric"), vomcts.Env(PAPER)
+    for env in (ego, world):
+        env.reset(seed=3)
+    for _ in range(6):
+        e, _, term, *_ = ego.step((0.3, 1.0))
+        w, *_ = world.step((0.3, 1.0))
+        if term:
+            break
+    h = float(w["robot_heading"])
+    back = w["robot_position"] + e["goal"][0] * np.array([np.cos(h), np.sin(h)]) \
+        + e["goal"][1] * np.array([-np.sin(h), np.cos(h)])
+    assert np.allclose(back, w["goal"])  # x ahead, y to the left
+    m = w["obstacle_mask"]
+    assert np.allclose(np.linalg.norm(e["obstacle_positions"][m], axis=1),
+                       np.linalg.norm(w["obstacle_positions"][m] - w["robot_position"], axis=1))
+    assert np.all(e["obstacle_positions"][~m] == 0.0)
 
 
 def test_normalized_action_maps_onto_the_limits():
@@ -337,6 +357,16 @@ def test_native_vector_env_is_the_sync_vector_env():
     b, sb = vector_rollout(sync, 400)
     assert np.array_equal(sa, sb) and len(set(sa.ravel().tolist())) > 3
     assert same_trace(a, b)
+
+
+def test_native_vector_env_rl_options_are_the_env_options():
+    options = dict(obs_format="flat", dtype=np.float32, obs_frame="egocentric", action_format="normalized")
+    native = vomcts.VectorEnv(str(PAPER), 2, threads=2, **options)
+    sync = gym.vector.SyncVectorEnv([lambda: vomcts.Env(str(PAPER), **options)] * 2)
+    assert native.single_observation_space == sync.single_observation_space
+    a, _ = vector_rollout(native, 150)
+    b, _ = vector_rollout(sync, 150)
+    assert a[0].dtype == np.float32 and same_trace(a, b)
 
 
 def test_native_vector_env_same_whatever_the_thread_count():
