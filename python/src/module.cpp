@@ -344,13 +344,34 @@ ScenarioPtr scenario_from(const py::handle& scenario) {
   return scenario.cast<ScenarioPtr>();
 }
 
+/// How many scenarios unpickled last scenario_from_source keeps alive.
+constexpr std::size_t kRecentScenarios = 8;
+
 /// A scenario from YAML text, checked as Scenario.from_yaml checks it (the
-/// way a pickled scenario comes back).
+/// way a pickled scenario comes back). One of the last kRecentScenarios
+/// results with the same source is returned as it is: an AsyncVectorEnv's
+/// main process unpickles a Problem, and so its scenario, at every reset of
+/// every worker, and parsing was 0.77 ms of that 1.27 ms.
 ScenarioPtr scenario_from_source(ScenarioSource source) {
+  // Called with the GIL held: the GIL guards the list. Newest first.
+  static auto* recent = new std::vector<ScenarioPtr>;
+  for (std::size_t i = 0; i < recent->size(); ++i) {
+    const ScenarioPtr& s = (*recent)[i];
+    const std::optional<ScenarioSource> src = scenario_source(*s);
+    if (src && src->text == source.text && src->name == source.name && src->base_dir == source.base_dir) {
+      ScenarioPtr hit = s;
+      std::rotate(recent->begin(), recent->begin() + static_cast<std::ptrdiff_t>(i),
+                  recent->begin() + static_cast<std::ptrdiff_t>(i) + 1);
+      return hit;
+    }
+  }
   try {
     Scenario s = parse_scenario(source.text, source.name, source.base_dir);
     cli::check_planner_blocks(s, {});
-    return note_inputs(keep_source(std::move(s), std::move(source)));
+    ScenarioPtr made = note_inputs(keep_source(std::move(s), std::move(source)));
+    recent->insert(recent->begin(), made);
+    if (recent->size() > kRecentScenarios) recent->pop_back();
+    return made;
   } catch (const Error& e) {
     raise_scenario_error(e);
   }
