@@ -25,14 +25,15 @@ PAPER = os.path.join(ROOT, "scenarios", "paper.yaml")
 
 
 def rate(envs, seconds, seed=0):
+    """(steps/s of wall time, us of this process's CPU time a step)."""
     rng = np.random.default_rng(seed)
     envs.reset(seed=seed)
     n = envs.num_envs
-    steps, t0 = 0, time.perf_counter()
+    steps, t0, c0 = 0, time.perf_counter(), time.process_time()
     while time.perf_counter() - t0 < seconds:
         envs.step(rng.uniform(-1.0, 1.0, (n, 2)).astype(np.float32))
         steps += n
-    return steps / (time.perf_counter() - t0)
+    return steps / (time.perf_counter() - t0), (time.process_time() - c0) / steps * 1e6
 
 
 def env_fn():
@@ -89,8 +90,10 @@ def main():
         finally:
             asyncs.close()
         figures["SyncVectorEnv"] = rate(gym.vector.SyncVectorEnv([env_fn] * n), args.seconds)
-    for name, r in figures.items():
-        print(f"{name:24s} {r:10,.0f} steps/s (num_envs={n}, paper.yaml, random normalized actions)")
+    for name, (r, cpu) in figures.items():
+        print(f"{name:24s} {r:10,.0f} steps/s, {cpu:6.1f} us CPU of this process a step "
+              f"(num_envs={n}, paper.yaml, random normalized actions)")
+    figures = {name: r for name, (r, _) in figures.items()}
     one, two = figures["VectorEnv threads=1"], figures["VectorEnv threads=2"]
     print(f"2 threads / 1 thread: {two / one:.2f}x")
     if "AsyncVectorEnv" in figures:

@@ -370,8 +370,8 @@ def test_native_vector_env_rl_options_are_the_env_options():
 
 
 def test_native_vector_env_same_whatever_the_thread_count():
-    runs = [vector_rollout(vomcts.VectorEnv(str(PAPER), 5, threads=t), 300) for t in (1, 2, 3)]
-    assert same_trace(runs[0][0], runs[1][0]) and same_trace(runs[0][0], runs[2][0])
+    runs = [vector_rollout(vomcts.VectorEnv(str(PAPER), 5, threads=t), 300) for t in (1, 2, 3, 8)]
+    assert all(same_trace(runs[0][0], r[0]) for r in runs[1:])  # 8 threads: more than sub-envs
     assert all(np.array_equal(runs[0][1], r[1]) for r in runs)
 
 
