@@ -24,7 +24,11 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy  # the vomcts Python package (python/)
   python3-pytest      # its tests (tests/python)
   python3-setuptools python3-pip python3-venv  # pip install --no-build-isolation . into a venv
+  chromium chromium-driver python3-selenium  # the browser viewer's tests (tests/viewer): headless Chromium
 )
+# The viewer page's uPlot comes from npm (render/web/package-lock.json): Debian's
+# nodejs and npm, unless the machine already has an npm (NodeSource's, say).
+command -v npm >/dev/null 2>&1 || PACKAGES+=(nodejs npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -36,6 +40,13 @@ if ((${#missing[@]})); then
   [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# uPlot exactly as the lock file pins it, into render/web/node_modules (the
+# build inlines it into the viewer page); again only when the lock file changed.
+if [ ! -f render/web/node_modules/.package-lock.json ] ||
+   [ render/web/package-lock.json -nt render/web/node_modules/.package-lock.json ]; then
+  (cd render/web && npm ci --ignore-scripts --no-audit --no-fund --prefer-offline >/dev/null)
 fi
 
 BUILD_DIR=${VOMCTS_BUILD_DIR:-build}

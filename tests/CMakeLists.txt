@@ -98,3 +98,9 @@ if(VOMCTS_PYTHON)
   set_tests_properties(python_example_my_planner PROPERTIES PASS_REGULAR_EXPRESSION "repulsive")
   set_tests_properties(python_example_gym_loop PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*gif")
 endif()
+
+# The browser viewer (tests/viewer, docs/viewer.md): `vomcts view` pages in
+# headless Chromium (scripts/setup.sh installs it, so this never skips).
+add_test(NAME viewer COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/viewer
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer PROPERTIES LABELS viewer TIMEOUT 600 ENVIRONMENT "VOMCTS_BINARY=$<TARGET_FILE:vomcts>")

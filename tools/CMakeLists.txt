@@ -1,7 +1,7 @@
 # The vomcts command line: one file per command, registered in main.cpp.
 file(GLOB VOMCTS_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vomcts ${VOMCTS_TOOL_SOURCES})
-target_link_libraries(vomcts PRIVATE sim planners plugin sweep CLI11::CLI11 Threads::Threads vomcts_warnings)
+target_link_libraries(vomcts PRIVATE sim planners plugin sweep web_viewer CLI11::CLI11 Threads::Threads vomcts_warnings)
 install(TARGETS vomcts RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `vomcts --version` names the commit of a checkout: regenerated at every

@@ -23,5 +23,6 @@ void add_sweep_command(CLI::App& app, Action& chosen);
 void add_merge_command(CLI::App& app, Action& chosen);
 void add_report_command(CLI::App& app, Action& chosen);
 void add_compare_command(CLI::App& app, Action& chosen);
+void add_view_command(CLI::App& app, Action& chosen);
 
 }  // namespace vomcts::cli

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   for (Registrar add : {add_planners_command, add_check_command, add_run_command,
                         add_replay_command, add_export_obstacles_command, add_render_command,
                         add_test_command, add_sweep_command, add_merge_command, add_report_command,
-                        add_compare_command})
+                        add_compare_command, add_view_command})
     add(app, chosen);
   // CLI11 answers an unknown first word with "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {

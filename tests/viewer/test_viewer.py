@@ -1,0 +1,410 @@
+"""The browser replay viewer (docs/viewer.md) in a real headless Chromium.
+
+Pages come from `vomcts view` of records made by `vomcts run` here; what a
+page draws is checked against the records themselves (positions, kinds, the
+first difference of two episodes), read with Python's json, not the page's.
+Chromium, chromium-driver and python3-selenium are Debian packages that
+scripts/setup.sh installs: a missing one is a failure, never a skip.
+"""
+import json
+import math
+import os
+import shutil
+import struct
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+from selenium import webdriver
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.support.ui import WebDriverWait
+
+SOURCE = Path(__file__).resolve().parents[2]
+VOMCTS = os.environ.get("VOMCTS_BINARY", str(SOURCE / "build" / "tools" / "vomcts"))
+MIXED = SOURCE / "tests" / "viewer" / "mixed.yaml"
+
+# The documented colours of obstacles by behaviour type (docs/viewer.md).
+KIND_RGB = {
+    "intention": (0, 0, 0),
+    "intention_text": (85, 85, 85),
+    "static": (150, 150, 150),
+    "linear": (0, 150, 136),
+    "trefoil": (156, 39, 176),
+    "waypoints": (121, 85, 72),
+    "playback": (233, 30, 99),
+    "orca": (255, 152, 0),
+    "social_force": (130, 150, 0),
+    "recorded": (0, 172, 212),
+}
+
+
+def run(*args, check=True):
+    result = subprocess.run([VOMCTS, *map(str, args)], capture_output=True, text=True, timeout=300)
+    if check and result.returncode != 0:
+        raise AssertionError(f"vomcts {' '.join(map(str, args))} failed: {result.stderr}")
+    return result
+
+
+@pytest.fixture(scope="module")
+def records(tmp_path_factory):
+    """Two planners on one scenario and seed, and a collision episode."""
+    out = tmp_path_factory.mktemp("records")
+    made = {}
+    for name, planner, settings in [
+        ("tree", "mcts_vo_tree", ["--set", "simulations=30"]),
+        ("greedy", "vo_planner", []),
+        ("straight", "straight", []),
+    ]:
+        path = out / f"{name}.json"
+        run("run", MIXED, "--planner", planner, *settings, "--seed", 3, "--out", path)
+        made[name] = path
+    return made
+
+
+@pytest.fixture(scope="module")
+def browser():
+    for tool in ("chromium", "chromedriver"):
+        assert shutil.which(tool), f"{tool} is not installed: run scripts/setup.sh"
+    options = webdriver.ChromeOptions()
+    options.binary_location = shutil.which("chromium")
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                "--force-device-scale-factor=1", "--window-size=1500,1300", "--allow-file-access-from-files"):
+        options.add_argument(arg)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
+    yield driver
+    driver.quit()
+
+
+def open_page(browser, page):
+    browser.get(Path(page).resolve().as_uri())
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return !!window.vomctsViewer"))
+    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert errors == [], f"console errors on {page}: {errors}"
+
+
+def view(tmp_path, *recordings, name="page.html"):
+    page = tmp_path / name
+    run("view", *recordings, "--out", page)
+    assert page.stat().st_size > 0
+    return page
+
+
+def load(path):
+    return json.loads(Path(path).read_text())
+
+
+def states(record):
+    """Frame f's obstacles (0 = initial, f = after step f - 1) as {id: (x, y, r)}."""
+    frames = [record["header"]["initial"]["obstacles"]] + [s["obstacles"] for s in record["steps"]]
+    return [{o["id"]: (o["p"][0], o["p"][1], o["r"]) for o in f} for f in frames]
+
+
+def robot_at(record, f):
+    return (record["header"]["initial"]["robot"] if f == 0 else record["steps"][f - 1]["robot"])["p"]
+
+
+def kinds(record):
+    return {o["id"]: o["behaviour"]["type"] for o in record["header"]["scenario"]["obstacles"]}
+
+
+def canvas_data(browser, index=0):
+    return browser.execute_script(f"return document.querySelectorAll('canvas.scene')[{index}].toDataURL()")
+
+
+def isolated(record, f, margin=0.7):
+    """Ids of frame f's obstacles with nothing else (robot, obstacle, wall label) near their centre."""
+    frame = states(record)[f]
+    rx, ry = robot_at(record, f)
+    robot_r = record["header"]["world"]["robot_radius"]
+    out = []
+    for i, (x, y, r) in frame.items():
+        if math.hypot(x - rx, y - ry) < r + robot_r + margin + 1.0:  # the VO rings reach beyond the robot
+            continue
+        if any(math.hypot(x - x2, y - y2) < r + r2 + margin for j, (x2, y2, r2) in frame.items() if j != i):
+            continue
+        contacts = [] if f == 0 else record["steps"][f - 1]["contacts"]
+        if any(c["body"] == "obstacle" and c["body_id"] == i for c in contacts):
+            continue
+        out.append(i)
+    return out
+
+
+def test_obstacle_pixels_have_their_kind_colour(browser, records, tmp_path):
+    record = load(records["tree"])
+    open_page(browser, view(tmp_path, records["tree"]))
+    kind_of = kinds(record)
+    frames = len(record["steps"]) + 1
+    checked = set()
+    for f in sorted({0, 1, 5, frames // 2, frames - 1}):
+        browser.execute_script(f"window.vomctsViewer.setFrame({f})")
+        for i in isolated(record, f):
+            x, y, _ = states(record)[f][i]
+            pixel = browser.execute_script(f"return window.vomctsViewer.pixel(0, {x}, {y})")
+            expected = KIND_RGB[kind_of[i]]
+            assert all(abs(a - b) <= 2 for a, b in zip(pixel[:3], expected)), (
+                f"frame {f}, obstacle {i} ({kind_of[i]}) at ({x}, {y}): pixel {pixel}, expected {expected}")
+            checked.add((f, i))
+    # Several obstacles of several kinds at several frames.
+    assert len({kind_of[i] for _, i in checked}) >= 4, checked
+    assert len({f for f, _ in checked}) >= 3, checked
+
+
+def test_slider_play_and_keys_change_the_frame(browser, records, tmp_path):
+    open_page(browser, view(tmp_path, records["tree"]))
+    frame = lambda: browser.execute_script("return window.vomctsViewer.frame()")
+    assert frame() == 0
+    first = canvas_data(browser)
+    slider = browser.find_element(By.ID, "slider")
+    slider.send_keys(Keys.ARROW_RIGHT)
+    slider.send_keys(Keys.ARROW_RIGHT)
+    assert frame() == 2
+    assert browser.find_element(By.TAG_NAME, "body").get_attribute("data-frame") == "2"
+    assert canvas_data(browser) != first
+    assert "frame 2 /" in browser.find_element(By.ID, "step-label").text
+    # The panel follows: the step decided at frame 2 is step 2.
+    assert "step 2 (decided here)" in browser.find_element(By.ID, "panel").text
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_LEFT)
+    assert frame() == 1
+    browser.find_element(By.ID, "play").click()
+    WebDriverWait(browser, 10).until(lambda d: frame() > 1)
+    browser.find_element(By.ID, "play").click()
+    stopped = frame()
+    time.sleep(0.5)
+    assert frame() == stopped
+    browser.find_element(By.TAG_NAME, "body").send_keys(" ")  # space plays again
+    WebDriverWait(browser, 10).until(lambda d: frame() > stopped)
+    browser.find_element(By.TAG_NAME, "body").send_keys(" ")
+
+
+def frame_for(record, toggle):
+    """A frame at which `toggle` has something to draw, from the record."""
+    steps = record["steps"]
+    for f in range(1, len(steps) + 1):
+        s = steps[f] if f < len(steps) else {"stats": {}}  # the last frame decides nothing
+        moving = any(o.get("v") and math.hypot(*o["v"]) > 0.01 for o in steps[f - 1]["obstacles"])
+        if toggle in ("ids", "radii", "trails") and f >= 3:
+            return f
+        if toggle == "velocity" and moving:
+            return f
+        if toggle == "vo" and s["stats"].get("safe_forward"):
+            return f
+        if toggle == "tree" and s["stats"].get("root_actions"):
+            return f
+        if toggle == "contacts" and steps[f - 1]["contacts"]:
+            return f
+    raise AssertionError(f"no frame of the record draws {toggle}")
+
+
+@pytest.mark.parametrize("toggle,episode", [
+    ("ids", "tree"), ("velocity", "tree"), ("trails", "tree"), ("radii", "tree"),
+    ("vo", "tree"), ("tree", "tree"), ("contacts", "straight"),
+])
+def test_each_toggle_changes_the_drawing(browser, records, tmp_path, toggle, episode):
+    record = load(records[episode])
+    open_page(browser, view(tmp_path, records[episode]))
+    f = frame_for(record, toggle)
+    browser.execute_script(f"window.vomctsViewer.setFrame({f})")
+    before = canvas_data(browser)
+    box = browser.find_element(By.ID, f"toggle-{toggle}")
+    box.click()
+    after = canvas_data(browser)
+    assert after != before, f"toggling {toggle} at frame {f} left the drawing as it was"
+    box.click()
+    assert canvas_data(browser) == before
+
+
+def first_difference(a, b):
+    """The first frame where two records differ, from their JSON (docs/viewer.md)."""
+    def state(r, f):
+        robot = r["header"]["initial"]["robot"] if f == 0 else r["steps"][f - 1]["robot"]
+        obstacles = r["header"]["initial"]["obstacles"] if f == 0 else r["steps"][f - 1]["obstacles"]
+        return (robot["p"], robot["heading"], [(o["id"], o["p"]) for o in obstacles])
+    sa, sb = a["steps"], b["steps"]
+    if state(a, 0) != state(b, 0):
+        return 0
+    for k in range(min(len(sa), len(sb))):
+        if sa[k]["action"] != sb[k]["action"]:
+            return k
+        if state(a, k + 1) != state(b, k + 1):
+            return k + 1
+    return None if len(sa) == len(sb) else min(len(sa), len(sb))
+
+
+def test_compare_page_marks_the_first_difference(browser, records, tmp_path):
+    a, b = load(records["tree"]), load(records["greedy"])
+    expected = first_difference(a, b)
+    assert expected is not None
+    open_page(browser, view(tmp_path, records["tree"], records["greedy"]))
+    assert len(browser.find_elements(By.CSS_SELECTOR, "canvas.scene")) == 2
+    marker = browser.find_element(By.ID, "difference-marker")
+    assert marker.get_attribute("data-frame") == str(expected)
+    browser.find_element(By.ID, "goto-difference").click()
+    assert browser.execute_script("return window.vomctsViewer.frame()") == expected
+    # One timeline drives both views.
+    before = [canvas_data(browser, 0), canvas_data(browser, 1)]
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_RIGHT)
+    assert [canvas_data(browser, 0), canvas_data(browser, 1)] != before
+    assert canvas_data(browser, 0) != before[0] and canvas_data(browser, 1) != before[1]
+
+
+def test_the_same_episode_twice_has_no_difference(records, tmp_path):
+    result = run("view", records["tree"], records["tree"], "--out", tmp_path / "same.html")
+    assert "identical" in result.stdout
+
+
+# ---- hostile inputs: a clear error before any page is written ---------------
+
+def write(path, text):
+    Path(path).write_text(text)
+    return path
+
+
+def expect_refused(tmp_path, inputs, *words):
+    page = tmp_path / "refused.html"
+    result = run("view", *inputs, "--out", page, check=False)
+    assert result.returncode != 0, result.stdout
+    assert not page.exists(), "a page was written for a bad input"
+    assert not list(tmp_path.glob("*.tmp*")), "a temporary file was left"
+    message = result.stderr
+    assert message.count("\n") == 1 and message.startswith("vomcts: error: "), message
+    for w in words:
+        assert w in message, f"'{w}' not in: {message}"
+    return message
+
+
+def test_a_truncated_record_is_refused(records, tmp_path):
+    text = Path(records["tree"]).read_text()
+    bad = write(tmp_path / "truncated.json", text[: len(text) // 2])
+    expect_refused(tmp_path, [bad], "truncated.json", "not JSON")
+
+
+@pytest.mark.parametrize("value", ["NaN", "null", "1e999", "\"x\""])
+def test_a_non_finite_position_is_refused(records, tmp_path, value):
+    record = load(records["tree"])
+    text = json.dumps(record)
+    target = json.dumps(record["steps"][4]["obstacles"][1]["p"])
+    assert text.count(target) >= 1
+    record_text = json.dumps(record).replace(target, f"[{value}, 1.0]", 1)
+    bad = write(tmp_path / "nan.json", record_text)
+    expect_refused(tmp_path, [bad], "nan.json")
+
+
+def test_a_non_finite_value_is_refused_even_unverified(records, tmp_path):
+    # Past the reader (whose JSON cannot hold NaN) the viewer's own check names the field.
+    record = load(records["tree"])
+    record["steps"][2]["obstacles"][0]["r"] = -1.0
+    bad = write(tmp_path / "radius.json", json.dumps(record))
+    expect_refused(tmp_path, [bad, "--no-verify"], "radius.json", "steps[2].obstacles[0].r")
+
+
+def test_a_record_of_another_format_version_is_refused(records, tmp_path):
+    record = load(records["tree"])
+    record["header"]["version"] = "9.0.0"
+    bad = write(tmp_path / "newer.json", json.dumps(record))
+    expect_refused(tmp_path, [bad], "newer.json", "header.version", "9.0.0")
+    record["header"]["version"] = "recorded by hand"
+    bad = write(tmp_path / "odd.json", json.dumps(record))
+    expect_refused(tmp_path, [bad], "odd.json", "header.version")
+
+
+def test_a_tampered_record_is_refused(records, tmp_path):
+    record = load(records["tree"])
+    record["steps"][3]["obstacles"][0]["p"][0] += 0.5
+    bad = write(tmp_path / "moved.json", json.dumps(record))
+    expect_refused(tmp_path, [bad], "moved.json", "summary.hash")
+
+
+def test_two_records_of_different_scenarios_are_refused(records, tmp_path):
+    other = tmp_path / "other.json"
+    run("run", SOURCE / "scenarios" / "static.yaml", "--planner", "straight", "--seed", 3, "--out", other)
+    expect_refused(tmp_path, [records["tree"], other], "different scenarios", "other.json")
+    seed4 = tmp_path / "seed4.json"
+    run("run", MIXED, "--planner", "straight", "--seed", 4, "--out", seed4)
+    expect_refused(tmp_path, [records["straight"], seed4], "different seeds")
+
+
+def test_an_existing_page_is_kept_when_the_input_is_bad(records, tmp_path):
+    page = write(tmp_path / "kept.html", "old page")
+    bad = write(tmp_path / "truncated.json", "{\"header\": ")
+    result = run("view", bad, "--out", page, check=False)
+    assert result.returncode != 0
+    assert Path(page).read_text() == "old page"
+
+
+# ---- size and speed (figures printed, the size limit asserted) -------------
+
+def fnv_words(words):
+    h = 0xCBF29CE484222325
+    for w in words:
+        for byte in w:
+            h ^= byte
+            h = (h * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def state_words(step, robot, obstacles):
+    d = lambda v: struct.pack("<d", 0.0 if v == 0 else v)
+    q = lambda i: struct.pack("<q", i)
+    words = [q(step), d(robot[0]), d(robot[1]), q(len(obstacles))]
+    for o in sorted(obstacles, key=lambda o: o["id"]):
+        words += [q(o["id"]), d(o["p"][0]), d(o["p"][1])]
+    return words
+
+
+def big_record(template, steps, count):
+    """A record of `steps` steps among `count` moving obstacles (hash recomputed, docs/record.md)."""
+    r = load(template)
+    r["header"]["scenario"]["obstacles"] = [
+        {"id": i, "position": [1, 1], "radius": 0.1, "max_speed": 0.2, "behaviour": {"type": list(KIND_RGB)[i % 10]}}
+        for i in range(count)]
+
+    def obstacles(k):
+        return [{"id": i, "p": [round(5 + 4 * math.cos(0.01 * k + i), 6), round(5 + 4 * math.sin(0.013 * k + 2 * i), 6)],
+                 "r": 0.1, "vmax": 0.2, "v": [round(0.04 * math.sin(k + i), 6), round(0.04 * math.cos(k - i), 6)]}
+                for i in range(count)]
+    r["header"]["initial"]["obstacles"] = [{k: v for k, v in o.items() if k != "v"} for o in obstacles(0)]
+    template_step = r["steps"][0]
+    out = []
+    for k in range(steps):
+        s = json.loads(json.dumps(template_step))
+        s["step"], s["time"] = k, float(k)
+        s["robot"] = {"p": [1 + 0.007 * k, 1 + 0.007 * k], "heading": 0.785, "speed": 0.1}
+        s["obstacles"], s["contacts"], s["removed"], s["warnings"] = obstacles(k + 1), [], [], []
+        out.append(s)
+    r["steps"] = out
+    words = state_words(-1, r["header"]["initial"]["robot"]["p"], r["header"]["initial"]["obstacles"])
+    for s in out:
+        words += state_words(s["step"], s["robot"]["p"], s["obstacles"])
+    summary = r["summary"]
+    summary.update({"steps": steps, "hash": f"{fnv_words(words):016x}", "outcome": "timeout", "collision": None})
+    return r
+
+
+def test_a_1000_step_100_obstacle_page_is_small_and_fast(browser, records, tmp_path):
+    path = write(tmp_path / "big.json", json.dumps(big_record(records["tree"], 1000, 100)))
+    page = view(tmp_path, path, name="big.html")
+    size = page.stat().st_size
+    print(f"\nviewer: 1000 steps x 100 obstacles: page {size / 1e6:.2f} MB")
+    assert size <= 5_000_000, f"page of {size} bytes"
+    start = time.perf_counter()
+    open_page(browser, page)
+    timing = browser.execute_script(
+        "const n = performance.getEntriesByType('navigation')[0];"
+        "return {first: window.vomctsViewer.firstFrameMs, loaded: n ? n.loadEventEnd : null};")
+    scrub = browser.execute_script("return window.vomctsViewer.scrub(300)")
+    print(f"viewer: first frame drawn {timing['first']:.0f} ms after navigation start "
+          f"(load event {timing['loaded']:.0f} ms; {1000 * (time.perf_counter() - start):.0f} ms as the driver saw it); "
+          f"scrubbing {scrub:.0f} frames/s")
+    browser.execute_script("window.vomctsViewer.setFrame(0); document.getElementById('speed').value = '7';"
+                           "document.getElementById('speed').dispatchEvent(new Event('change'));")
+    browser.find_element(By.ID, "play").click()
+    t0 = browser.execute_script("return [performance.now(), window.vomctsViewer.frame()]")
+    time.sleep(2.0)
+    t1 = browser.execute_script("return [performance.now(), window.vomctsViewer.frame()]")
+    browser.find_element(By.ID, "play").click()
+    print(f"viewer: playback at 32x: {(t1[1] - t0[1]) / ((t1[0] - t0[0]) / 1000):.0f} steps/s shown")
+    assert t1[1] > t0[1]
