@@ -7,6 +7,8 @@
 (function () {
   const DATA = JSON.parse(document.getElementById("vomcts-data").textContent);
   const EPISODES = DATA.episodes;
+  /// A scenario preview (`vomcts view SCENARIO.yaml`): scripted motion, no planner.
+  const PREVIEW = DATA.kind === "preview";
 
   /// Obstacle colours by behaviour type (docs/viewer.md lists them; the
   /// browser test checks drawn pixels against this table's documentation).
@@ -52,12 +54,12 @@
   };
   const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16, 32];
   const TRAIL_FRAMES = 15;   // frames of obstacle trail
-  const ARROW_S = 2;         // s: a velocity arrow reaches where the obstacle would be this much later
+  const ARROW_S = 1;         // s: a velocity arrow reaches where the obstacle would be this much later
   const VIEW_PX = EPISODES.length > 1 ? 440 : 600;  // canvas width, CSS px
   const MARGIN_PX = 10;
 
   const TOGGLES = [
-    ["ids", "ids", false],
+    ["ids", "ids", PREVIEW],
     ["velocity", "velocity arrows", true],
     ["trails", "trails", true],
     ["radii", "inflated radii", false],
@@ -83,8 +85,9 @@
     wrap.className = "view";
     const label = document.createElement("div");
     label.className = "view-label";
-    label.textContent = (EPISODES.length > 1 ? "ABCD"[index] + ": " : "") + ep.planner + " " +
-      paramText(ep.params) + " (" + ep.label + ")";
+    label.textContent = PREVIEW ? ep.label
+      : (EPISODES.length > 1 ? "ABCD"[index] + ": " : "") + ep.planner + " (" + ep.label + ")";
+    label.title = paramText(ep.params);
     const canvas = document.createElement("canvas");
     canvas.className = "scene";
     const dpr = window.devicePixelRatio || 1;
@@ -400,6 +403,7 @@
   }
   function num(v, digits) {
     if (v === null || v === undefined) return "–";
+    if (digits === "auto") return Number.isInteger(v) ? String(v) : Number(v).toFixed(4);
     return Number(v).toFixed(digits === undefined ? 3 : digits);
   }
   const COMMAND_NAMES = { heading_jump: ["speed", "heading"], unicycle: ["v", "omega"], diff_drive: ["left", "right"] };
@@ -417,9 +421,13 @@
     const fr = ep.frames[fi];
     const step = fi < ep.steps.length ? ep.steps[fi] : null;
     const arriving = fi > 0 ? ep.steps[fi - 1] : null;
-    let h = "<h2>" + (EPISODES.length > 1 ? "ABCD"[index] + ": " : "") + esc(ep.planner) + "</h2><table>";
+    let h = "<h2>" + (PREVIEW ? "scripted motion" : (EPISODES.length > 1 ? "ABCD"[index] + ": " : "") + esc(ep.planner)) +
+      "</h2><table>";
     h += row("time", num(fi * ep.world.dt, 2) + " s (frame " + fi + " of " + last + ")");
-    h += row("outcome", esc(ep.summary.outcome) + " in " + ep.summary.steps + " steps");
+    if (!PREVIEW) {
+      h += row("outcome", esc(ep.summary.outcome) + " in " + ep.summary.steps + " steps");
+      h += row("settings", esc(paramText(ep.params)));
+    }
     h += row("robot", "(" + num(fr.robot[0]) + ", " + num(fr.robot[1]) + "), heading " + num(fr.robot[2]) +
              " rad, speed " + num(fr.robot[3]) + " m/s");
     h += row("to goal", num(fr.goal_distance) + " m");
@@ -427,19 +435,19 @@
     h += "</table>";
     if (arriving) {
       h += "<h3>step " + (fi - 1) + " (led here)</h3><table>";
-      h += row("reward", num(arriving.reward, 4) + ", return " + num(arriving.return, 4));
+      if (!PREVIEW) h += row("reward", num(arriving.reward, 4) + ", return " + num(arriving.return, 4));
       for (const c of arriving.contacts)
         h += row("contact", esc(c.body) + " " + c.id + " at sub-step " + c.substep + ", closing " +
                  num(c.closing_speed) + " m/s, fault: " + esc(c.fault), "warning");
       for (const [id] of arriving.removed) h += row("removed", "obstacle " + id);
       h += "</table>";
     }
-    if (step) {
+    if (step && !PREVIEW) {
       h += "<h3>step " + fi + " (decided here)</h3><table>";
       if (step.requested) h += row("requested", actionText(step.requested), "warning");
       h += row(step.requested ? "executed" : "action", actionText(step.action));
       h += row("planning", num(step.planning_time * 1000, 2) + " ms");
-      for (const [k, v] of Object.entries(step.scalars)) h += row(k, num(v, 4));
+      for (const [k, v] of Object.entries(step.scalars)) h += row(k, num(v, "auto"));
       if (step.safe_forward) h += row("VO safe", step.safe_forward.length + " forward, " +
                                      (step.safe_backward || []).length + " backward intervals");
       if (step.root_actions) h += row("root actions", String(step.root_actions.length));
@@ -462,6 +470,8 @@
       ["planning time (ms)", (ep) => perStep(ep, (s) => (s.planning_time === null ? null : s.planning_time * 1000))],
       ["reward per step", (ep) => perStep(ep, (s) => s.reward)],
     ];
+    // A preview has no planner: only the clearance around the standing robot.
+    if (PREVIEW) series.splice(0, series.length, series[1]);
     const strokes = ["#1e5adc", "#e65100"];
     const width = EPISODES.length > 1 ? 440 : 300;
     for (const [title, pick] of series) {
@@ -611,9 +621,11 @@
   }
 
   const ep0 = EPISODES[0];
-  document.getElementById("title").textContent = (DATA.kind === "compare" ? "compare: " : "replay: ") +
+  document.getElementById("title").textContent = ({ compare: "compare: ", preview: "preview: " }[DATA.kind] || "replay: ") +
     (ep0.scenario_name || ep0.scenario_file) + ", seed " + ep0.seed;
-  document.getElementById("subtitle").textContent = EPISODES.map((ep, i) =>
+  document.getElementById("subtitle").textContent = PREVIEW
+    ? "the obstacles' scripted motion for " + (frameCount - 1) + " steps, the robot standing at its start (contacts with it are marked)"
+    : EPISODES.map((ep, i) =>
     (EPISODES.length > 1 ? "ABCD"[i] + ": " : "") + ep.planner + " " + ep.summary.outcome + " in " + ep.summary.steps +
     " steps, return " + num(ep.summary.discounted_return, 3) + ", hash " + ep.summary.hash).join("  |  ") +
     (DATA.kind === "compare" ? (DATA.first_difference === null ? "  |  identical episodes"

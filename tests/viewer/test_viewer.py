@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
@@ -159,6 +160,13 @@ def test_slider_play_and_keys_change_the_frame(browser, records, tmp_path):
     assert frame() == 0
     first = canvas_data(browser)
     slider = browser.find_element(By.ID, "slider")
+    # A click in the slider's middle (the browser's own input event) jumps to the middle frame.
+    ActionChains(browser).move_to_element(slider).click().perform()
+    middle = browser.execute_script("return (window.vomctsViewer.frameCount - 1) / 2")
+    assert abs(frame() - middle) <= 2, (frame(), middle)
+    assert canvas_data(browser) != first
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.HOME)
+    assert frame() == 0
     slider.send_keys(Keys.ARROW_RIGHT)
     slider.send_keys(Keys.ARROW_RIGHT)
     assert frame() == 2
@@ -408,3 +416,38 @@ def test_a_1000_step_100_obstacle_page_is_small_and_fast(browser, records, tmp_p
     browser.find_element(By.ID, "play").click()
     print(f"viewer: playback at 32x: {(t1[1] - t0[1]) / ((t1[0] - t0[0]) / 1000):.0f} steps/s shown")
     assert t1[1] > t0[1]
+
+
+# ---- the scenario preview ----------------------------------------------------
+
+def test_scenario_preview_plays_the_scripted_motion(browser, tmp_path):
+    # The same motion as an episode whose robot stands still (the stop planner),
+    # as long as that episode lasts: trefoil obstacles do not react to the robot.
+    trefoil = SOURCE / "scenarios" / "trefoil.yaml"
+    stood = tmp_path / "stood.json"
+    run("run", trefoil, "--planner", "stop", "--seed", 1, "--out", stood)
+    record = load(stood)
+    page = tmp_path / "preview.html"
+    result = run("view", trefoil, "--seed", 1, "--out", page)
+    assert "400 steps of scripted motion" in result.stdout  # episode.max_steps of the file
+    open_page(browser, page)
+    assert browser.execute_script("return window.vomctsViewer.frameCount") == 401
+    assert browser.find_element(By.ID, "toggle-ids").is_selected()  # ids on for authoring
+    checked = 0
+    for f in (0, 7, len(record["steps"])):
+        browser.execute_script(f"window.vomctsViewer.setFrame({f})")
+        for i in isolated(record, f):
+            x, y, _ = states(record)[f][i]
+            pixel = browser.execute_script(f"return window.vomctsViewer.pixel(0, {x}, {y})")
+            assert all(abs(a - b) <= 2 for a, b in zip(pixel[:3], KIND_RGB["trefoil"])), (f, i, pixel)
+            checked += 1
+    assert checked >= 6
+    assert "step" in browser.find_element(By.ID, "panel").text
+
+
+def test_a_bad_scenario_is_refused_before_a_preview(tmp_path):
+    bad = write(tmp_path / "bad.yaml", MIXED.read_text().replace("max_speed: 0.2, behaviour: {type: linear",
+                                                                  "max_speed: fast, behaviour: {type: linear"))
+    message = expect_refused(tmp_path, [bad], "bad.yaml", "max_speed")
+    assert "bad.yaml:12:" in message, message  # file:line of the bad value
+    expect_refused(tmp_path, [MIXED, MIXED], "previewed alone")
