@@ -1,4 +1,5 @@
-// `vomcts report DIR`: summary.csv and the paper-style figures of a sweep.
+// `vomcts report DIR [--html]`: summary.csv and the paper-style figures of a
+// sweep, and with --html a dashboard page of it (docs/viewer.md).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "render/web/viewer_data.hpp"
 #include "sim/atomic_file.hpp"
 #include "sweep/figures.hpp"
 #include "sweep/results.hpp"
@@ -93,6 +95,50 @@ void print_metric_settings(const std::vector<nlohmann::json>& rows) {
   }
   for (const auto& [text, n] : seen) std::printf("metric thresholds: %s (%d episodes)\n", text.c_str(), n);
 }
+/// The columns of the dashboard's episode table, and the row field each comes from.
+const std::vector<std::pair<const char*, const char*>> kEpisodeColumns = {
+    {"key", "key"},         {"scenario", "scenario"},           {"planner", "planner"},
+    {"params", "grid"},     {"seed", "seed"},                   {"outcome", "outcome"},
+    {"steps", "steps"},     {"return", "discounted_return"},    {"min_clearance", "min_clearance"},
+    {"path_length", "path_length"}, {"hash", "hash"},           {"record", "record"},
+    {"planner_name", "planner_name"}};
+
+/// The sweep as the dashboard page reads it (docs/viewer.md): its info,
+/// summary.csv's text, the figures as base64 PNG and one array per episode.
+nlohmann::json dashboard_data(const std::string& dir, const std::vector<nlohmann::json>& rows,
+                              const std::string& csv_text, const std::vector<std::string>& pngs) {
+  using nlohmann::json;
+  json columns = json::array();
+  for (const auto& [name, field] : kEpisodeColumns) columns.push_back(name);
+  json table = json::array();
+  for (const json& row : rows) {
+    json out = json::array();
+    for (const auto& [name, field] : kEpisodeColumns) {
+      const json v = row.value(field, json());
+      if (std::string(field) == "grid" && v.is_object()) {
+        std::string text;  // "simulations=10,c=2": the cell's grid values
+        for (const auto& [k, value] : v.items())
+          text += (text.empty() ? "" : ",") + k + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+        out.push_back(text);
+      } else {
+        out.push_back(v.is_number_float() ? json(std::stod(format_real(v.get<double>()))) : v);
+      }
+    }
+    table.push_back(std::move(out));
+  }
+  json figures = json::array();
+  for (const std::string& png : pngs)
+    figures.push_back({{"name", std::filesystem::path(png).filename().string()},
+                       {"png", web::base64(read_text_file(png))}});
+  json info = json::object();
+  try {
+    info = json::parse(read_text_file((std::filesystem::path(dir) / "sweep.json").string()));
+  } catch (const std::exception&) {  // read_sweep_info has checked it; the page only shows names
+  }
+  return {{"kind", "dashboard"},   {"generator", version_text()}, {"dir", dir},
+          {"spec", info.value("spec", std::string())}, {"sweep", info}, {"summary_csv", csv_text},
+          {"figures", figures},    {"columns", columns},          {"rows", table}};
+}
 }  // namespace
 
 void add_report_command(CLI::App& app, Action& chosen) {
@@ -100,6 +146,7 @@ void add_report_command(CLI::App& app, Action& chosen) {
   static std::string figures;
   static bool no_figures = false;
   static std::string metrics;
+  static bool html = false;
   auto* cmd = app.add_subcommand("report", "Aggregate a sweep folder: summary.csv and figures (PNG, gnuplot)");
   cmd->add_option("dir", dir, "sweep output folder (holds episodes.jsonl)")->required();
   cmd->add_option("--figures", figures, "figure folder (default: DIR/figures)")->check(non_empty_path());
@@ -107,6 +154,8 @@ void add_report_command(CLI::App& app, Action& chosen) {
   cmd->add_option("--metrics", metrics,
                   "metrics for the printed table, comma-separated (docs/metrics.md; default: the paper's columns)")
       ->type_name("LIST");
+  cmd->add_flag("--html", html,
+                "also write DIR/report.html: the summary, the figures and a filterable episode table (docs/viewer.md)");
   cmd->callback([&chosen] {
     chosen = [] {
       namespace fs = std::filesystem;
@@ -127,6 +176,8 @@ void add_report_command(CLI::App& app, Action& chosen) {
       const std::string fig_dir = figures.empty() ? (fs::path(dir) / "figures").string() : figures;
       // Both outputs are checked before either is written.
       check_output_file("summary", csv);
+      const std::string page = (fs::path(dir) / "report.html").string();
+      if (html) check_output_file("--html", page);
       if (!no_figures) check_output_folder("--figures", fig_dir);
       // Figures first: when gnuplot fails, summary.csv is not written and
       // the folders this run created are removed.
@@ -141,12 +192,17 @@ void add_report_command(CLI::App& app, Action& chosen) {
           throw;
         }
       }
-      write_file_atomically(csv, summary_csv(groups, info));
+      const std::string csv_text = summary_csv(groups, info);
+      // The page is made (figures read, data encoded) before anything is renamed into place.
+      const std::string page_text = html ? web::dashboard_html(dashboard_data(dir, rows, csv_text, pngs)) : "";
+      write_file_atomically(csv, csv_text);
+      if (html) write_file_atomically(page, page_text);
       if (chosen_metrics.empty()) print_table(groups, info);
       else print_metric_table(groups, info, chosen_metrics);
       print_metric_settings(rows);
       std::cout << "\n" << rows.size() << " episodes in " << groups.size() << " groups -> " << csv << "\n";
       if (!no_figures) std::cout << pngs.size() << " figures -> " << fig_dir << "\n";
+      if (html) std::cout << "dashboard -> " << page << " (" << page_text.size() << " bytes)\n";
       return 0;
     };
   });

@@ -15,8 +15,9 @@ add_custom_command(
           -DOUT=${VOMCTS_VIEWER_TEMPLATE} -P ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/viewer.css
           ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.html ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.js
           ${VOMCTS_UPLOT_DIR}/dist/uPlot.iife.min.js ${VOMCTS_UPLOT_DIR}/dist/uPlot.min.css
           ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
-  COMMENT "Inlining the viewer page (render/web)" VERBATIM)
+  COMMENT "Inlining the viewer pages (render/web)" VERBATIM)
 add_library(web_viewer STATIC viewer_data.cpp ${VOMCTS_VIEWER_TEMPLATE})
 target_link_libraries(web_viewer PUBLIC core sim PRIVATE $<BUILD_INTERFACE:vomcts_warnings>)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -334,7 +335,10 @@ void check_comparable(const EpisodeRecord& a, const std::string& label_a, const 
                              " differs): view compares two records of one scenario and seed"));
 }
 
-std::string page_html(const json& data) {
+namespace {
+
+/// `page` with `data` as its one JSON block.
+std::string fill_template(std::string_view page, const json& data) {
   // '<' occurs in JSON text only inside strings, where \u003c means the same:
   // no scenario name or warning can then close the script element early.
   const std::string text = data.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -344,7 +348,6 @@ std::string page_html(const json& data) {
     if (c == '<') escaped += "\\u003c";
     else escaped += c;
   }
-  const std::string_view page = viewer_template();
   const std::string_view marker = kViewerDataMarker;
   const std::size_t at = page.find(marker);
   VOMCTS_CHECK(at != std::string_view::npos, "viewer: the built-in page has no data marker (a build error)");
@@ -353,6 +356,26 @@ std::string page_html(const json& data) {
   out.append(page.substr(0, at));
   out.append(escaped);
   out.append(page.substr(at + marker.size()));
+  return out;
+}
+
+}  // namespace
+
+std::string page_html(const json& data) { return fill_template(viewer_template(), data); }
+
+std::string dashboard_html(const json& data) { return fill_template(dashboard_template(), data); }
+
+std::string base64(std::string_view bytes) {
+  static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -59,5 +60,12 @@ void check_comparable(const EpisodeRecord& a, const std::string& label_a, const 
 /// "compare", "episodes": [...], ...}) as its one JSON block, written so no
 /// text in it (a scenario name, a warning) can end the script element.
 std::string page_html(const nlohmann::json& data);
+
+/// The sweep dashboard (`vomcts report DIR --html`): `data` holds the sweep's
+/// info, summary.csv's text, the figures and the episode rows.
+std::string dashboard_html(const nlohmann::json& data);
+
+/// `bytes` in base64 (RFC 4648), for figures inlined as data: URLs.
+std::string base64(std::string_view bytes);
 
 }  // namespace vomcts::web

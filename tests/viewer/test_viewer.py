@@ -80,9 +80,9 @@ def browser():
     driver.quit()
 
 
-def open_page(browser, page):
+def open_page(browser, page, ready="vomctsViewer"):
     browser.get(Path(page).resolve().as_uri())
-    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return !!window.vomctsViewer"))
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script(f"return !!window.{ready}"))
     errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     assert errors == [], f"console errors on {page}: {errors}"
 
@@ -451,3 +451,85 @@ def test_a_bad_scenario_is_refused_before_a_preview(tmp_path):
     message = expect_refused(tmp_path, [bad], "bad.yaml", "max_speed")
     assert "bad.yaml:12:" in message, message  # file:line of the bad value
     expect_refused(tmp_path, [MIXED, MIXED], "previewed alone")
+
+
+# ---- the sweep dashboard -----------------------------------------------------
+
+@pytest.fixture(scope="module")
+def sweep_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("sweep") / "runs"
+    run("sweep", SOURCE / "tests" / "viewer" / "sweep.yaml", "--out", out, "--jobs", 2)
+    return out
+
+
+def rows_of(folder):
+    return [json.loads(line) for line in (Path(folder) / "episodes.jsonl").read_text().splitlines() if line.strip()]
+
+
+def select(browser, name, value):
+    browser.execute_script(
+        f"const s = document.getElementById('filter-{name}'); s.value = {json.dumps(value)};"
+        "s.dispatchEvent(new Event('change'));")
+
+
+def test_dashboard_filters_and_opens_episodes(browser, sweep_dir):
+    result = run("report", sweep_dir, "--html")
+    assert "dashboard ->" in result.stdout
+    page = Path(sweep_dir) / "report.html"
+    rows = rows_of(sweep_dir)
+    open_page(browser, page, "vomctsDashboard")
+    summary_rows = len(browser.find_elements(By.CSS_SELECTOR, "#summary tr")) - 1
+    assert summary_rows == len({(r["scenario"], r["planner"]) for r in rows})
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#figures img")) >= 1
+    count = lambda: len(browser.find_elements(By.CSS_SELECTOR, "#episodes tr.episode"))
+    assert count() == len(rows)
+    for planner in ("straight", "vo_planner"):
+        select(browser, "planner", planner)
+        assert count() == sum(r["planner"] == planner for r in rows)
+    select(browser, "planner", "")
+    for outcome in sorted({r["outcome"] for r in rows}):
+        select(browser, "outcome", outcome)
+        assert count() == sum(r["outcome"] == outcome for r in rows), outcome
+    select(browser, "outcome", "collision")
+    select(browser, "planner", "straight")
+    expected = [r for r in rows if r["outcome"] == "collision" and r["planner"] == "straight"]
+    assert count() == len(expected) > 0
+    # Opening a row shows that episode, and its replay page once `vomcts view` made it.
+    browser.find_elements(By.CSS_SELECTOR, "#episodes tr.episode")[0].click()
+    detail = browser.find_element(By.ID, "episode-detail")
+    key = detail.get_attribute("data-key")
+    row = next(r for r in rows if r["key"] == key)
+    assert row in expected
+    assert row["hash"] in detail.text
+    link = browser.find_element(By.ID, "episode-replay").get_attribute("href")
+    record = Path(sweep_dir) / row["record"]
+    run("view", record, "--out", record.with_suffix(".html"))
+    browser.get(link)
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return !!window.vomctsViewer"))
+    assert browser.execute_script("return window.vomctsViewer.frameCount") == row["steps"] + 1
+
+
+def test_dashboard_of_4340_episodes_stays_fast(browser, sweep_dir, tmp_path):
+    # The crowd sweep's size: the small sweep's rows again under other seeds.
+    big = tmp_path / "big"
+    big.mkdir()
+    shutil.copy(Path(sweep_dir) / "sweep.json", big / "sweep.json")
+    rows = rows_of(sweep_dir)
+    with open(big / "episodes.jsonl", "w") as out:
+        for n in range(4340):
+            r = dict(rows[n % len(rows)])
+            r["seed"] = n
+            r["key"] = r["key"].rsplit("/", 1)[0] + f"/{n}"
+            r.pop("record", None)
+            out.write(json.dumps(r) + "\n")
+    run("report", big, "--html", "--no-figures")
+    page = big / "report.html"
+    open_page(browser, page, "vomctsDashboard")
+    ready = browser.execute_script("return window.vomctsDashboard.readyMs")
+    filter_ms = browser.execute_script(
+        "const t = performance.now(); const s = document.getElementById('filter-planner');"
+        "s.value = 'stop'; s.dispatchEvent(new Event('change')); return performance.now() - t;")
+    matching = browser.execute_script("return window.vomctsDashboard.matching()")
+    assert matching == sum(1 for n in range(4340) if rows[n % len(rows)]["planner"] == "stop")
+    print(f"\ndashboard: 4340 episodes, page {page.stat().st_size / 1e6:.2f} MB, ready {ready:.0f} ms after "
+          f"navigation start, a filter redraws in {filter_ms:.0f} ms")
