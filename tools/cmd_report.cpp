@@ -115,11 +115,8 @@ nlohmann::json dashboard_data(const std::string& dir, const std::vector<nlohmann
     json out = json::array();
     for (const auto& [name, field] : kEpisodeColumns) {
       const json v = row.value(field, json());
-      if (std::string(field) == "grid" && v.is_object()) {
-        std::string text;  // "simulations=10,c=2": the cell's grid values
-        for (const auto& [k, value] : v.items())
-          text += (text.empty() ? "" : ",") + k + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
-        out.push_back(text);
+      if (std::string(field) == "grid") {
+        out.push_back(row_grid_key(row));  // "simulations=10,c=2": the cell's grid values
       } else {
         out.push_back(v.is_number_float() ? json(std::stod(format_real(v.get<double>()))) : v);
       }

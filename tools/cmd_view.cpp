@@ -113,25 +113,22 @@ void add_view_command(CLI::App& app, Action& chosen) {
                    "view: a scenario is previewed alone (give one .yaml file)");
       check_outputs(args->records, {{"--out", out}});
       std::vector<EpisodeRecord> records;
-      nlohmann::json episodes = nlohmann::json::array();
       for (const std::string& path : args->records) {
         records.push_back(read_record(path));
         // Errors from here on come from the record's content: they name it.
         try {
           if (!args->no_verify) verify_record(records.back());
-          episodes.push_back(web::episode_data(records.back(), path));
+          web::check_viewable(records.back());
         } catch (const Error& e) {
           throw Error(path + ": " + e.what());
         }
       }
-      nlohmann::json data = {{"kind", records.size() == 1 ? "replay" : "compare"},
-                             {"generator", version_text()},
-                             {"episodes", episodes}};
-      if (records.size() == 2) {
-        web::check_comparable(records[0], args->records[0], records[1], args->records[1]);
-        const auto difference = web::first_difference(records[0], records[1]);
-        data["first_difference"] = difference ? nlohmann::json(*difference) : nlohmann::json(nullptr);
-      }
+      const nlohmann::json data =
+          records.size() == 1
+              ? nlohmann::json{{"kind", "replay"},
+                               {"generator", version_text()},
+                               {"episodes", {web::episode_data(records[0], args->records[0])}}}
+              : web::compare_data(records[0], args->records[0], records[1], args->records[1], version_text());
       const std::string page = web::page_html(data);
       write_file_atomically(out, page);
       std::cout << "wrote " << out << " (" << page.size() << " bytes";

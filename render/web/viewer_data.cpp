@@ -335,6 +335,16 @@ void check_comparable(const EpisodeRecord& a, const std::string& label_a, const 
                              " differs): view compares two records of one scenario and seed"));
 }
 
+json compare_data(const EpisodeRecord& a, const std::string& label_a, const EpisodeRecord& b,
+                  const std::string& label_b, const std::string& generator) {
+  check_comparable(a, label_a, b, label_b);
+  const auto difference = first_difference(a, b);
+  return {{"kind", "compare"},
+          {"generator", generator},
+          {"episodes", {episode_data(a, label_a), episode_data(b, label_b)}},
+          {"first_difference", difference ? json(*difference) : json(nullptr)}};
+}
+
 namespace {
 
 /// `page` with `data` as its one JSON block.

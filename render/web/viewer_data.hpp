@@ -56,6 +56,11 @@ std::optional<int> first_difference(const EpisodeRecord& a, const EpisodeRecord&
 void check_comparable(const EpisodeRecord& a, const std::string& label_a, const EpisodeRecord& b,
                       const std::string& label_b);
 
+/// The data of a compare page: check_comparable, both episodes and the
+/// first difference. `generator` names the vomcts that wrote it.
+nlohmann::json compare_data(const EpisodeRecord& a, const std::string& label_a, const EpisodeRecord& b,
+                            const std::string& label_b, const std::string& generator);
+
 /// The page: the built-in template with `data` ({"kind": "replay" |
 /// "compare", "episodes": [...], ...}) as its one JSON block, written so no
 /// text in it (a scenario name, a warning) can end the script element.

@@ -533,3 +533,23 @@ def test_dashboard_of_4340_episodes_stays_fast(browser, sweep_dir, tmp_path):
     assert matching == sum(1 for n in range(4340) if rows[n % len(rows)]["planner"] == "stop")
     print(f"\ndashboard: 4340 episodes, page {page.stat().st_size / 1e6:.2f} MB, ready {ready:.0f} ms after "
           f"navigation start, a filter redraws in {filter_ms:.0f} ms")
+
+
+def test_compare_html_links_each_discordant_seed_to_its_pair(browser, sweep_dir):
+    run("compare", sweep_dir, "--baseline", "stop", "--against", "straight", "--html")
+    rows = rows_of(sweep_dir)
+    outcome = {(r["planner"], r["seed"]): r for r in rows}
+    discordant = sorted(s for (p, s), r in outcome.items()
+                        if p == "stop" and outcome[("straight", s)]["outcome"] != r["outcome"])
+    assert discordant
+    browser.get((Path(sweep_dir) / "compare.html").resolve().as_uri())
+    links = browser.find_elements(By.CSS_SELECTOR, "#seeds a")
+    assert [int(a.text.split("seed ")[1].split(":")[0]) for a in links] == discordant
+    seed = discordant[-1]
+    link = next(a for a in links if f"seed {seed}:" in a.text).get_attribute("href")
+    expected = first_difference(load(Path(sweep_dir) / outcome[("stop", seed)]["record"]),
+                                load(Path(sweep_dir) / outcome[("straight", seed)]["record"]))
+    browser.get(link)
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script("return !!window.vomctsViewer"))
+    assert [e for e in browser.get_log("browser") if e["level"] == "SEVERE"] == []
+    assert browser.find_element(By.ID, "difference-marker").get_attribute("data-frame") == str(expected)
