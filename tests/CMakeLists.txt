@@ -26,6 +26,7 @@ if(VOMCTS_BUILD_RENDER)
 endif()
 vomcts_test_binary(tools sim planners)
 vomcts_test_binary(sweep sweep)
+vomcts_test_binary(viewer web_viewer)
 
 # Plugins that must be refused, one per mistake (tests/plugin/plugins/).
 set(VOMCTS_BAD_PLUGINS old_abi no_entry clash factory_throws register_throws partly_bad)
