@@ -68,7 +68,7 @@ EpisodeRecord scripted_motion(const Scenario& scenario, std::uint64_t seed) {
 
 void add_view_command(CLI::App& app, Action& chosen) {
   auto* cmd = app.add_subcommand(
-      "view", "Write an episode record (or two of one scenario and seed) as an interactive HTML replay");
+      "view", "Write a record (or two of one scenario and seed, or a scenario preview) as an interactive HTML page");
   struct Args {
     std::vector<std::string> records;
     std::string out;
