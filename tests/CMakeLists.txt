@@ -26,6 +26,7 @@ if(VOMCTS_BUILD_RENDER)
 endif()
 vomcts_test_binary(tools sim planners)
 vomcts_test_binary(sweep sweep)
+vomcts_test_binary(viewer web_viewer)
 
 # Plugins that must be refused, one per mistake (tests/plugin/plugins/).
 set(VOMCTS_BAD_PLUGINS old_abi no_entry clash factory_throws register_throws partly_bad)
@@ -112,3 +113,9 @@ if(VOMCTS_PYTHON)
   set_tests_properties(python_example_my_planner PROPERTIES PASS_REGULAR_EXPRESSION "repulsive")
   set_tests_properties(python_example_gym_loop PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*gif")
 endif()
+
+# The browser viewer (tests/viewer, docs/viewer.md): `vomcts view` pages in
+# headless Chromium (scripts/setup.sh installs it, so this never skips).
+add_test(NAME viewer COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/viewer
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer PROPERTIES LABELS viewer TIMEOUT 600 ENVIRONMENT "VOMCTS_BINARY=$<TARGET_FILE:vomcts>")
