@@ -72,6 +72,7 @@ const std::map<std::string, Use> kCommands = {
     {"merge", {Input::other, "--out OUT/merged"}},  // sweep folders
     {"report", {Input::other, ""}},                 // a sweep folder
     {"compare", {Input::other, "--baseline a --against b"}},  // a sweep folder
+    {"view", {Input::scenario, "--out OUT/x.html"}},  // a record, or a scenario (.yaml) to preview
 };
 
 /// Bad files, each with what the error must contain when a scenario reader
