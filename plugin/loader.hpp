@@ -22,6 +22,14 @@ struct LoadedPlugin {
 /// (by a built-in or another plugin) or invalid.
 const LoadedPlugin& load_plugin(const std::string& path);
 
+struct PlannerInfo;
+
+/// Empty when a plugin may register `info`, else why not: the registry's
+/// rules (a new, plain name, a factory, valid parameter declarations) and the
+/// plugin's texts (declaration docs, parameter names `--set` can set, no
+/// control characters where `vomcts planners` prints them).
+std::string plugin_planner_problem(const PlannerInfo& info);
+
 /// load_plugin for each path, in order.
 void load_plugins(const std::vector<std::string>& paths);
 

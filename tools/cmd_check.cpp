@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "plugin/loader.hpp"
 #include "sim/scenario.hpp"
 #include "sim/expectation.hpp"
 #include "tools/commands.hpp"
@@ -13,9 +14,12 @@ namespace vomcts::cli {
 void add_check_command(CLI::App& app, Action& chosen) {
   auto* cmd = app.add_subcommand("check", "Validate scenario files");
   static std::vector<std::string> files;
+  static std::vector<std::string> plugins;
   cmd->add_option("scenarios", files, "scenario YAML files")->required();
+  add_plugin_option(*cmd, plugins);
   cmd->callback([&chosen] {
     chosen = [] {
+      load_plugins(plugins);  // a scenario's planner: may name a plugin's planner
       int bad = 0;
       for (const std::string& f : files) {
         try {
