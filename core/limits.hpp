@@ -17,6 +17,21 @@ inline constexpr std::size_t kSweepSpecBytes = std::size_t{16} << 20;
 /// row in a first pass, then 16 bytes per replayed row, so at most 2x a file
 /// of minimal 8-byte rows (1 GiB at this limit); measured 0.9x-1.6x.
 inline constexpr std::size_t kPlaybackFileBytes = std::size_t{512} << 20;
+/// Bytes of a recorded-pedestrian file (obsmat, trajnet ndjson). It is
+/// streamed line by line; what is held is ~40 bytes per annotation row
+/// (a 1e6-row obsmat, ~120 MB, holds ~40 MB), and the pedestrians are
+/// counted as they appear (kObstacles).
+inline constexpr std::size_t kRecordingFileBytes = std::size_t{1} << 30;
+/// Bytes of one line of a recording (a row is ~100 bytes).
+inline constexpr std::size_t kRecordingLineBytes = std::size_t{1} << 20;
+/// Bytes of an OpenTraj map.xml (`walls_from`).
+inline constexpr std::size_t kMapXmlFileBytes = std::size_t{16} << 20;
+/// `<Line>` walls of one map.xml, counted as they are read (the data sets'
+/// have 5 to 8; each wall costs every step of the world and of placement).
+inline constexpr std::size_t kMapXmlWalls = 10'000;
+/// Coordinates in a map.xml, m (as a recording's positions): beyond it a
+/// number is not a place in a scene.
+inline constexpr double kSceneCoordinate = 1e6;
 /// Bytes of an episode record read back (replay).
 inline constexpr std::size_t kRecordFileBytes = std::size_t{512} << 20;
 
@@ -30,6 +45,11 @@ inline constexpr int kYamlDepth = 64;
 // --- Scenario totals ----------------------------------------------------
 /// Obstacles of one scenario, summed over every group's `count`.
 inline constexpr long kObstacles = 100'000;
+/// Work of the recorded window search (the window start clear of the
+/// robot's start): window starts tried (window_stride / annotation step,
+/// within the recording) x pedestrians, checked when the scenario is read.
+/// At the cap a seed's search takes ~1 s; the data sets' need < 10^5.
+inline constexpr double kWindowSearchSamples = 1e7;
 /// Episode steps (`episode.max_steps`, `--max-steps`).
 inline constexpr long kEpisodeSteps = 10'000'000;
 

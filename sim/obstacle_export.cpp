@@ -47,13 +47,28 @@ PlaybackExport export_playback(const EpisodeRecord& r) {
     add_row(csv, 0, o, false);
     present.insert(o.id);
   }
+  // A playback file replays the obstacles present at step 0 only (the
+  // reader skips an id whose first row is later): exporting one that enters
+  // later would give a replay without it, silently.
+  const std::set<int> at_start = present;
+  VOMCTS_CHECK(!at_start.empty(), "record: no obstacle at step 0: a playback file replays only the obstacles "
+               "present at the start, so there is nothing to export");
+  auto check_at_start = [&](const ObstacleState& o, int step) {
+    VOMCTS_CHECK(at_start.count(o.id) > 0, "record: obstacle ", o.id, " enters at step ", step,
+                 " (after the start): a playback file replays only the obstacles present at step 0, so "
+                 "the replay would lose it and differ; this record cannot be exported");
+  };
   for (const StepRecord& s : r.steps) {
     std::set<int> after;
     for (const ObstacleState& o : s.obstacles) {
+      check_at_start(o, s.step + 1);
       add_row(csv, s.step + 1, o, false);
       after.insert(o.id);
     }
-    for (const ObstacleState& o : s.removed) add_row(csv, s.step + 1, o, true);
+    for (const ObstacleState& o : s.removed) {
+      check_at_start(o, s.step + 1);
+      add_row(csv, s.step + 1, o, true);
+    }
     out.removals += static_cast<int>(s.removed.size());
     if (!r.removals_known)
       for (int id : present)

@@ -30,7 +30,9 @@ struct PlaybackExport {
 /// then each step's end positions at step k + 1; obstacles removed at a step
 /// end get one last row at their removal position, marked removed. Throws
 /// vomcts::Error when the record has no steps to export (a summary-only
-/// record) or its steps are not numbered 0, 1, 2, ...
+/// record), its steps are not numbered 0, 1, 2, ..., or an obstacle is not
+/// there at step 0 (it enters later, as recorded people do, or nobody is
+/// there): a playback file replays only the obstacles present at the start.
 PlaybackExport export_playback(const EpisodeRecord& record);
 
 }  // namespace vomcts

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 #include "sim/crowd/recorded.hpp"
 #include "sim/speed_declaration.hpp"
@@ -56,6 +59,42 @@ Bounds read_box(const YamlReader& r, const YAML::Node& n, const std::string& fie
     r.fail(n, field, "the second corner must lie above and right of the first");
   return b;
 }
+
+/// The starts placed so far, bucketed in square cells of the separation:
+/// whether a new start keeps its distance reads the 3x3 cells around it, not
+/// every start (placement of n pedestrians is O(n), not O(n^2)). The answer
+/// is the one a scan of every start gives.
+class SeparationGrid {
+ public:
+  explicit SeparationGrid(double separation) : separation_(separation) {}
+  /// No start placed is nearer than the separation to `p`.
+  bool clear(const Vec2& p) const {
+    const auto [cx, cy] = cell(p);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (const Vec2& q : it->second)
+          if ((q - p).norm() < separation_) return false;
+      }
+    return true;
+  }
+  void add(const Vec2& p) {
+    const auto [cx, cy] = cell(p);
+    cells_[key(cx, cy)].push_back(p);
+  }
+
+ private:
+  std::pair<std::int64_t, std::int64_t> cell(const Vec2& p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x() / separation_)),
+            static_cast<std::int64_t>(std::floor(p.y() / separation_))};
+  }
+  static std::uint64_t key(std::int64_t x, std::int64_t y) {
+    return (static_cast<std::uint64_t>(x) << 32) ^ (static_cast<std::uint64_t>(y) & 0xffffffffu);
+  }
+  double separation_;
+  std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
+};
 
 bool disc_hits(const Vec2& c, double r, const std::vector<Segment>& walls) {
   for (const Segment& w : walls)
@@ -121,6 +160,7 @@ void read_crowd_generator(const YamlReader& r, const YAML::Node& e, const std::s
   r.check_keys(e, field, {"generator", "count", "radius", "max_speed", "behaviour", "center",
                           "circle_radius", "side", "region", "end_length"});
   CrowdGenerator g;
+  g.where = r.where(e, field);
   const std::string layout = r.choice(e, "generator", field, "",
                                       {"circle_crossing", "square_crossing", "bidirectional_flow"});
   g.layout = layout == "circle_crossing"  ? CrowdLayout::circle_crossing
@@ -141,6 +181,7 @@ void read_crowd_generator(const YamlReader& r, const YAML::Node& e, const std::s
   g.crowd = b.crowd;
   const Vec2 mid = 0.5 * (s.map.min + s.map.max);
   g.center = e["center"].IsDefined() ? r.vec2(e["center"], field + ".center") : mid;
+  if (!s.map.contains(g.center)) r.fail(e["center"], field + ".center", "outside the map");
   if (g.layout == CrowdLayout::circle_crossing) {
     g.size = r.real(e, "circle_radius", field, 0.4 * std::min(s.map.width(), s.map.height()), 1e-3, 1e5);
     if (!s.map.contains_disc(g.center, g.size + g.radius))
@@ -195,10 +236,35 @@ void read_recorded_source(const YamlReader& r, const YAML::Node& e, const std::s
   src.annotation_step = scene.annotation_step;
   src.start_time = r.real(e, "start_time", field, scene.first_time, -1e9, 1e9);
   src.end_time = r.real(e, "end_time", field, scene.last_time, -1e9, 1e9);
-  if (src.end_time <= src.start_time) r.fail(e, field + ".end_time", "must be after start_time");
+  if (src.end_time <= src.start_time) {
+    if (!e["start_time"].IsDefined() && !e["end_time"].IsDefined())
+      r.fail(e["recorded"], field + ".recorded",
+             detail::concat(file, ": every annotation is at one time (", scene.first_time,
+                            " s): a recording must span more than one frame"));
+    r.fail(e["end_time"].IsDefined() ? e["end_time"] : e["start_time"],
+           field + (e["end_time"].IsDefined() ? ".end_time" : ".start_time"),
+           detail::concat("end_time ", src.end_time, " s must be after start_time ", src.start_time, " s"));
+  }
   src.window_stride = r.real(e, "window_stride", field, RecordedSource{}.window_stride, 1e-3, 1e9);
   src.start_clearance = r.real(e, "start_clearance", field, RecordedSource{}.start_clearance, 0.0, 1e3);
-  src.max_gap = r.real(e, "max_gap", field, 2.0, 0.0, 1e6) * scene.annotation_step;
+  // In annotation steps; below 1 every step between annotations would be a
+  // hidden gap: people would blink, and planners be told max_speed 0.
+  src.max_gap = r.real(e, "max_gap", field, 2.0, 1.0, 1e6) * scene.annotation_step;
+  {
+    // The window search (clear_window_start) tries up to this many starts
+    // per seed, each over every pedestrian: bounded here, before any seed.
+    const double starts = std::min(std::ceil(src.window_stride / src.annotation_step),
+                                   std::floor((src.end_time - src.start_time) / src.annotation_step) + 1);
+    const double work = starts * static_cast<double>(src.tracks->size());
+    if (work > limits::kWindowSearchSamples)
+      r.fail(e["window_stride"].IsDefined() ? e["window_stride"] : e, field + ".window_stride",
+             detail::concat("the search for a window start clear of the robot would try ", starts,
+                            " starts x ", src.tracks->size(), " pedestrians (more than ",
+                            limits::kWindowSearchSamples, "): use a window_stride of at most ",
+                            std::floor(limits::kWindowSearchSamples / static_cast<double>(src.tracks->size())) *
+                                src.annotation_step,
+                            " s"));
+  }
   src.crop = e["crop"].IsDefined() ? read_box(r, e["crop"], field + ".crop") : s.map;
   // Centres stay inside the map: the crop is cut to it.
   src.crop.min = src.crop.min.cwiseMax(s.map.min);
@@ -240,8 +306,8 @@ namespace {
 /// the largest gap (the first of equals).
 double clear_window_start(const Scenario& s, const RecordedSource& src, double nominal) {
   double best = nominal, best_gap = -std::numeric_limits<double>::infinity();
-  for (int shift = 0; shift * src.annotation_step < src.window_stride; ++shift) {
-    const double t = nominal + shift * src.annotation_step;
+  for (long shift = 0; static_cast<double>(shift) * src.annotation_step < src.window_stride; ++shift) {
+    const double t = nominal + static_cast<double>(shift) * src.annotation_step;
     if (t > src.end_time) break;
     double gap = std::numeric_limits<double>::infinity();
     for (const RecordedTrack& tr : *src.tracks)
@@ -258,8 +324,8 @@ double clear_window_start(const Scenario& s, const RecordedSource& src, double n
 void resolve_crowd(const Scenario& s, std::uint64_t seed, int& next_id, std::vector<ObstacleSpec>& out) {
   Rng rng(derive_seed(seed, "crowd_placement"));
   for (const CrowdGenerator& g : s.generators) {
-    std::vector<Vec2> starts;
     const double separation = 2.0 * g.radius + 0.1;
+    SeparationGrid starts(separation);
     for (int k = 0; k < g.count; ++k) {
       Vec2 start = g.center, goal = g.center;
       bool placed = false;
@@ -285,13 +351,11 @@ void resolve_crowd(const Scenario& s, std::uint64_t seed, int& next_id, std::vec
         }
         placed = s.map.contains_disc(start, g.radius) && s.map.contains(goal) &&
                  (start - s.robot.start).norm() >= g.radius + s.robot.radius + 0.5 &&
-                 !disc_hits(start, g.radius, s.interior_walls) &&
-                 std::all_of(starts.begin(), starts.end(),
-                             [&](const Vec2& q) { return (q - start).norm() >= separation; });
+                 !disc_hits(start, g.radius, s.interior_walls) && starts.clear(start);
       }
-      VOMCTS_CHECK(placed, s.path, ": obstacles: cannot place ", g.count,
-                   " pedestrians of the generator apart from each other and the robot");
-      starts.push_back(start);
+      VOMCTS_CHECK(placed, g.where, ": cannot place ", g.count, " pedestrians apart from each other and the robot (placed ",
+                   k, " with seed ", seed, "): fewer, smaller, or a larger area");
+      starts.add(start);
       ObstacleSpec o;
       o.id = next_id++;
       o.position = start;

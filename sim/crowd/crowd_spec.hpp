@@ -98,6 +98,7 @@ struct CrowdGenerator {
   double size = 4.0;          ///< m, circle radius or square side
   Bounds region;              ///< corridor (bidirectional_flow): flows along x
   double end_length = 1.5;    ///< m, depth of the start and goal areas at each corridor end (default: a quarter of its length)
+  std::string where;          ///< "file:line:col: obstacles[i]" of its entry, for errors found when placing
 };
 
 /// A recording replayed as obstacles; the seed selects the time window.

@@ -9,14 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "sim/atomic_file.hpp"
 
 namespace vomcts {
 
 namespace {
-
-/// Largest recording read (bytes): a 1e6-row obsmat is ~120 MB.
-constexpr std::size_t kMaxRecordingBytes = 1024u << 20;
 
 /// Times within this of each other are the same annotation time (s).
 constexpr double kTimeEpsilon = 1e-9;
@@ -38,11 +36,18 @@ class TrackBuilder {
                  ": frame ", frame, " is not a whole number in [0, 1e9]");
     VOMCTS_CHECK(id >= 0.0 && id <= 1e9 && id == std::floor(id), name_, ":", line, ": pedestrian id ",
                  id, " is not a whole number in [0, 1e9]");
-    VOMCTS_CHECK(std::abs(p.x()) <= 1e6 && std::abs(p.y()) <= 1e6, name_, ":", line,
-                 ": position (", p.x(), ", ", p.y(), ") is beyond 1e6 m");
+    VOMCTS_CHECK(std::abs(p.x()) <= limits::kSceneCoordinate && std::abs(p.y()) <= limits::kSceneCoordinate,
+                 name_, ":", line, ": position (", p.x(), ", ", p.y(), ") is beyond ", limits::kSceneCoordinate, " m");
     const int pid = static_cast<int>(id);
     auto [it, fresh] = index_.try_emplace(pid, tracks_.size());
     if (fresh) {
+      // Checked as each new id appears: a file of one-row ids must fail
+      // here, at the first id past the limit, not after holding them all.
+      if (tracks_.size() >= static_cast<std::size_t>(limits::kObstacles)) {
+        index_.erase(it);
+        throw Error(detail::concat(name_, ":", line, ": more than ", limits::kObstacles,
+                                   " pedestrians (the obstacle limit of a scenario)"));
+      }
       tracks_.push_back({});
       tracks_.back().source_id = pid;
       last_frame_.push_back(-1.0);
@@ -128,45 +133,78 @@ int read_numbers(std::string_view line, double* out, int cap, bool& bad) {
   return n;
 }
 
-RecordedScene parse_obsmat(const std::string& text, const std::string& name, double spf,
-                           const SceneTransform& t) {
-  TrackBuilder b(name, spf, t);
-  for_each_line(text, [&](long line_no, std::string_view line) {
-    if (line.find_first_not_of(" \t") == std::string_view::npos || line.front() == '#') return;
-    double v[8];
-    bool bad = false;
-    const int n = read_numbers(line, v, 8, bad);
-    VOMCTS_CHECK(n == 8, name, ":", line_no, ": expected 8 numbers (frame ped_id pos_x pos_z pos_y v_x v_z v_y), got ",
-                 n > 8 ? std::string("more") : std::to_string(n));
-    VOMCTS_CHECK(!bad, name, ":", line_no, ": a field is not a number");
-    for (int k = 0; k < 8; ++k)
-      VOMCTS_CHECK(std::isfinite(v[k]), name, ":", line_no, ": field ", k + 1, " is not finite (", v[k], ")");
-    b.add(line_no, v[0], v[1], Vec2(v[2], v[4]));
-  });
-  return b.finish();
+void parse_obsmat_line(TrackBuilder& b, const std::string& name, long line_no, std::string_view line) {
+  if (line.find_first_not_of(" \t") == std::string_view::npos || line.front() == '#') return;
+  double v[8];
+  bool bad = false;
+  const int n = read_numbers(line, v, 8, bad);
+  VOMCTS_CHECK(n == 8, name, ":", line_no, ": expected 8 numbers (frame ped_id pos_x pos_z pos_y v_x v_z v_y), got ",
+               n > 8 ? std::string("more") : std::to_string(n));
+  VOMCTS_CHECK(!bad, name, ":", line_no, ": a field is not a number");
+  for (int k = 0; k < 8; ++k)
+    VOMCTS_CHECK(std::isfinite(v[k]), name, ":", line_no, ": field ", k + 1, " is not finite (", v[k], ")");
+  b.add(line_no, v[0], v[1], Vec2(v[2], v[4]));
 }
 
-RecordedScene parse_trajnet(const std::string& text, const std::string& name, double spf,
-                            const SceneTransform& t) {
-  TrackBuilder b(name, spf, t);
-  for_each_line(text, [&](long line_no, std::string_view line) {
-    if (line.find_first_not_of(" \t") == std::string_view::npos) return;
-    nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
-    VOMCTS_CHECK(!j.is_discarded() && j.is_object(), name, ":", line_no, ": not a JSON object");
-    if (j.contains("scene")) return;  // scene records group tracks; replay needs the tracks only
-    VOMCTS_CHECK(j.contains("track") && j["track"].is_object(), name, ":", line_no,
-                 ": expected a {\"scene\": ...} or {\"track\": ...} record");
-    const nlohmann::json& tr = j["track"];
-    auto number = [&](const char* key) {
-      VOMCTS_CHECK(tr.contains(key) && tr[key].is_number(), name, ":", line_no, ": track.", key,
-                   " is missing or not a number");
-      const double v = tr[key].get<double>();
-      VOMCTS_CHECK(std::isfinite(v), name, ":", line_no, ": track.", key, " is not finite");
-      return v;
-    };
-    b.add(line_no, number("f"), number("p"), Vec2(number("x"), number("y")));
+void parse_trajnet_line(TrackBuilder& b, const std::string& name, long line_no, std::string_view line) {
+  if (line.find_first_not_of(" \t") == std::string_view::npos) return;
+  nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
+  VOMCTS_CHECK(!j.is_discarded() && j.is_object(), name, ":", line_no, ": not a JSON object");
+  if (j.contains("scene")) return;  // scene records group tracks; replay needs the tracks only
+  VOMCTS_CHECK(j.contains("track") && j["track"].is_object(), name, ":", line_no,
+               ": expected a {\"scene\": ...} or {\"track\": ...} record");
+  const nlohmann::json& tr = j["track"];
+  auto number = [&](const char* key) {
+    VOMCTS_CHECK(tr.contains(key) && tr[key].is_number(), name, ":", line_no, ": track.", key,
+                 " is missing or not a number");
+    const double v = tr[key].get<double>();
+    VOMCTS_CHECK(std::isfinite(v), name, ":", line_no, ": track.", key, " is not finite");
+    return v;
+  };
+  b.add(line_no, number("f"), number("p"), Vec2(number("x"), number("y")));
+}
+
+/// The per-line parser of `format`.
+auto line_parser(RecordedFormat format) {
+  return format == RecordedFormat::obsmat ? &parse_obsmat_line : &parse_trajnet_line;
+}
+
+void check_seconds_per_frame(double spf, const std::string& name) {
+  VOMCTS_CHECK(std::isfinite(spf) && spf > 0.0, name, ": seconds_per_frame must be > 0, got ", spf);
+}
+
+/// Removes a trailing carriage return (files written on Windows).
+std::string_view without_cr(std::string_view line) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return line;
+}
+
+/// The lines of a file read in chunks (never held whole): f(line_number, line),
+/// as for_each_line would give them.
+template <typename F>
+void for_each_file_line(const std::string& path, std::size_t max_bytes, F f) {
+  long line_no = 0;
+  std::string partial;  // bytes after the last newline seen
+  read_file_chunks(path, max_bytes, [&](std::string_view chunk) {
+    while (!chunk.empty()) {
+      const std::size_t nl = chunk.find('\n');
+      if (nl == std::string_view::npos) {
+        partial.append(chunk);
+        VOMCTS_CHECK(partial.size() <= limits::kRecordingLineBytes, path, ":", line_no + 1,
+                     ": a line longer than ", limits::kRecordingLineBytes, " bytes");
+        return;
+      }
+      std::string_view line = chunk.substr(0, nl);
+      if (!partial.empty()) {
+        partial.append(line);
+        line = partial;
+      }
+      f(++line_no, without_cr(line));
+      partial.clear();
+      chunk.remove_prefix(nl + 1);
+    }
   });
-  return b.finish();
+  if (!partial.empty()) f(++line_no, without_cr(partial));
 }
 
 }  // namespace
@@ -179,29 +217,63 @@ Vec2 SceneTransform::apply(const Vec2& p) const {
 
 RecordedScene parse_recorded(const std::string& text, const std::string& name, RecordedFormat format,
                              double spf, const SceneTransform& t) {
-  VOMCTS_CHECK(std::isfinite(spf) && spf > 0.0, name, ": seconds_per_frame must be > 0, got ", spf);
-  return format == RecordedFormat::obsmat ? parse_obsmat(text, name, spf, t)
-                                          : parse_trajnet(text, name, spf, t);
+  check_seconds_per_frame(spf, name);
+  TrackBuilder b(name, spf, t);
+  const auto parse_line = line_parser(format);
+  for_each_line(text, [&](long line_no, std::string_view line) { parse_line(b, name, line_no, line); });
+  return b.finish();
 }
 
 RecordedScene load_recorded(const std::string& path, RecordedFormat format, double spf,
                             const SceneTransform& t) {
-  return parse_recorded(read_text_file(path, kMaxRecordingBytes), path, format, spf, t);
+  check_seconds_per_frame(spf, path);
+  TrackBuilder b(path, spf, t);
+  const auto parse_line = line_parser(format);
+  for_each_file_line(path, limits::kRecordingFileBytes,
+                     [&](long line_no, std::string_view line) { parse_line(b, path, line_no, line); });
+  return b.finish();
 }
 
-std::vector<Segment> parse_map_xml(const std::string& text, const std::string& name,
+namespace {
+
+/// `text` with every XML comment (`<!-- ... -->`, across lines too) blanked
+/// to spaces, newlines kept: a `<Line>` commented out is no wall, and line
+/// numbers stay those of the file.
+std::string without_xml_comments(std::string text, const std::string& name) {
+  for (std::size_t at = text.find("<!--"); at != std::string::npos; at = text.find("<!--", at)) {
+    const std::size_t end = text.find("-->", at + 4);
+    VOMCTS_CHECK(end != std::string::npos, name, ":",
+                 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'),
+                 ": comment <!-- not closed by -->");
+    for (std::size_t i = at; i < end + 3; ++i)
+      if (text[i] != '\n') text[i] = ' ';
+    at = end + 3;
+  }
+  return text;
+}
+
+}  // namespace
+
+std::vector<Segment> parse_map_xml(const std::string& raw, const std::string& name,
                                    const SceneTransform& t) {
+  const std::string text = without_xml_comments(raw, name);
   std::vector<Segment> out;
+  std::size_t lines = 0;
   for_each_line(text, [&](long line_no, std::string_view line) {
     for (std::size_t at = line.find("<Line"); at != std::string_view::npos; at = line.find("<Line", at + 5)) {
       if (at + 5 < line.size() && line[at + 5] != ' ' && line[at + 5] != '\t') continue;  // <Lines>
       const std::size_t close = line.find('>', at);
       VOMCTS_CHECK(close != std::string_view::npos, name, ":", line_no, ": <Line> tag not closed on its line");
+      // Counted before it is kept: 10^6 lines fail here, not in the world.
+      VOMCTS_CHECK(++lines <= limits::kMapXmlWalls, name, ":", line_no, ": more than ", limits::kMapXmlWalls,
+                   " <Line> walls");
       const std::string_view tag = line.substr(at, close - at);
       auto attribute = [&](const char* key) {
         const std::string needle = std::string(" ") + key + "=\"";
         const std::size_t k = tag.find(needle);
         VOMCTS_CHECK(k != std::string_view::npos, name, ":", line_no, ": <Line> without ", key);
+        VOMCTS_CHECK(tag.find(needle, k + 1) == std::string_view::npos, name, ":", line_no, ": <Line> gives ",
+                     key, " twice");
         const std::size_t begin = k + needle.size();
         const std::size_t end = tag.find('"', begin);
         VOMCTS_CHECK(end != std::string_view::npos, name, ":", line_no, ": ", key, " is not quoted");
@@ -209,7 +281,9 @@ std::vector<Segment> parse_map_xml(const std::string& text, const std::string& n
         char* stop = nullptr;
         const double v = std::strtod(value.c_str(), &stop);
         VOMCTS_CHECK(!value.empty() && stop == value.c_str() + value.size() && std::isfinite(v), name,
-                     ":", line_no, ": ", key, "=\"", value, "\" is not a finite number");
+                     ":", line_no, ": ", key, "=\"", value.substr(0, 64), "\" is not a finite number");
+        VOMCTS_CHECK(std::abs(v) <= limits::kSceneCoordinate, name, ":", line_no, ": ", key, "=\"", value,
+                     "\" is beyond ", limits::kSceneCoordinate, " m");
         return v;
       };
       const Segment s{t.apply(Vec2(attribute("x1"), attribute("y1"))),
@@ -222,7 +296,7 @@ std::vector<Segment> parse_map_xml(const std::string& text, const std::string& n
 }
 
 std::vector<Segment> load_map_xml(const std::string& path, const SceneTransform& t) {
-  return parse_map_xml(read_text_file(path, 16u << 20), path, t);
+  return parse_map_xml(read_text_file(path, limits::kMapXmlFileBytes), path, t);
 }
 
 std::optional<Vec2> sample_track(const RecordedTrack& tr, double t, double max_gap, const Bounds& crop) {
