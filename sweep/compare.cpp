@@ -33,7 +33,7 @@ LabelRows rows_of(const std::vector<json>& rows, const std::string& label) {
   LabelRows out;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const json& r = rows[i];
-    if (r.value("planner", std::string()) != label) continue;
+    if (r.value("planner", std::string()) != label || is_error_row(r)) continue;
     const std::string where = detail::concat("row ", i + 1, " (", r.value("key", "?"), ")");
     VOMCTS_CHECK(r.contains("scenario") && r["scenario"].is_string() && r.contains("seed") &&
                      r["seed"].is_number_unsigned() && r.contains("outcome") && r["outcome"].is_string(),

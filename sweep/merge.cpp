@@ -25,32 +25,54 @@ struct MergePlan {
   MergeStats stats;
 };
 
+/// A row's `record` as a path inside a sweep folder: relative, and without
+/// a ".." or "." step, so a copy to OUT/record stays inside OUT (a row is an
+/// input: "../victim.txt" must not overwrite a file beside --out).
+/// Throws naming `where`.
+fs::path contained_record(const std::string& record, const std::string& where) {
+  const fs::path rel(record);
+  bool plain = !record.empty() && rel.is_relative() && !rel.has_root_name();
+  for (const fs::path& part : rel)
+    plain = plain && part != ".." && part != "." && !part.empty();
+  VOMCTS_CHECK(plain, where, ": record '", record.substr(0, 200),
+               "' is not a path inside the sweep folder (relative, without . or ..)");
+  return rel;
+}
+
 /// Reads and checks every input (and OUT's own rows, when it has some)
 /// without creating or changing anything.
 MergePlan plan_merge(const std::vector<std::string>& inputs, const fs::path& out_dir) {
   MergePlan plan;
-  std::map<std::string, std::string> config_of;  // key -> config
+  std::map<std::string, std::pair<std::string, std::size_t>> taken;  // key -> config, index in rows
   auto take = [&](const RowsFile& f, const std::string& name, const fs::path& from) {
     if (f.torn_tail) ++plan.stats.torn_tails;
     for (std::size_t i = 0; i < f.rows.size(); ++i) {
       const nlohmann::json& row = f.rows[i];
       const std::string key = row["key"].get<std::string>();
       const std::string config = row.value("config", std::string());
-      const auto [it, fresh] = config_of.emplace(key, config);
+      const auto [it, fresh] = taken.emplace(key, std::make_pair(config, plan.rows.size()));
+      // A cell that failed in one folder and ran in another: the episode's row wins.
+      const bool replaces_error = !fresh && is_error_row(plan.rows[it->second.second]) && !is_error_row(row);
       if (!fresh) {
-        VOMCTS_CHECK(it->second == config, name, ":", f.lines[i], ": cell ", key,
-                     " also appears with other settings (config ", it->second, " vs ", config,
+        VOMCTS_CHECK(it->second.first == config, name, ":", f.lines[i], ": cell ", key,
+                     " also appears with other settings (config ", it->second.first, " vs ", config,
                      "): these folders come from different specs");
         ++plan.stats.duplicates;
-        continue;
+        if (!replaces_error) continue;
       }
       if (row.contains("record") && from != out_dir) {
-        const fs::path rel = row["record"].get<std::string>();
+        const fs::path rel =
+            contained_record(row["record"].get<std::string>(), detail::concat(name, ":", f.lines[i]));
+        fs::path step = out_dir;
+        for (const fs::path& part : rel)
+          VOMCTS_CHECK(!fs::is_symlink(step /= part), name, ":", f.lines[i], ": ", step.string(),
+                       " is a symbolic link: merge writes records only into folders and files of its own");
         VOMCTS_CHECK(fs::is_regular_file(from / rel), name, ":", f.lines[i], ": record ",
                      (from / rel).string(), " not found");
         plan.record_copies.emplace_back(from / rel, out_dir / rel);
       }
-      plan.rows.push_back(row);
+      if (replaces_error) plan.rows[it->second.second] = row;
+      else plan.rows.push_back(row);
     }
   };
   auto take_info = [&](const fs::path& dir) {
@@ -110,6 +132,9 @@ MergeStats merge_runs(const std::vector<std::string>& inputs, const std::string&
       if (!fs::exists(to)) made_files.push_back(to);
       fs::create_directories(to.parent_path());
       fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+      // A record merge writes is its own file: not the source's mode (read-only, executable...).
+      fs::permissions(to, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                              fs::perms::others_read);
     }
     std::string text;
     for (const nlohmann::json& r : plan.rows) text += r.dump() + "\n";

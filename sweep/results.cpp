@@ -7,23 +7,29 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.hpp"
 #include "core/limits.hpp"
+#include "core/version.hpp"
 #include "sim/atomic_file.hpp"
 
 namespace vomcts {
 
-nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
-                           const std::string& record_file) {
-  using nlohmann::json;
-  const EpisodeSummary& s = record.summary;
-  json row;
+namespace {
+
+/// What every row of a cell carries, finished or failed: the cell (key,
+/// config, labels, plugin, grid, params, seed).
+nlohmann::json cell_fields(const Cell& cell) {
+  nlohmann::json row;
   const CellGroup& g = *cell.group;
   row["key"] = cell.key;
   row["config"] = cell.config_text();
@@ -37,6 +43,16 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
   row["grid"] = cell.grid();
   row["params"] = cell.params().values();
   row["seed"] = cell.seed;
+  return row;
+}
+
+}  // namespace
+
+nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
+                           const std::string& record_file) {
+  using nlohmann::json;
+  const EpisodeSummary& s = record.summary;
+  json row = cell_fields(cell);
   row["outcome"] = to_string(s.outcome);
   row["steps"] = s.steps;
   row["discounted_return"] = s.discounted_return;
@@ -70,6 +86,69 @@ nlohmann::json episode_row(const Cell& cell, const EpisodeRecord& record,
   row["version"] = record.version;
   if (!record_file.empty()) row["record"] = record_file;
   return row;
+}
+
+nlohmann::json error_row(const Cell& cell, const std::string& message) {
+  nlohmann::json row = cell_fields(cell);
+  row["outcome"] = kErrorOutcome;
+  row["error"] = message;
+  row["rerun"] = rerun_command(cell);
+  row["version"] = kVersion;
+  return row;
+}
+
+bool is_error_row(const nlohmann::json& row) {
+  const auto outcome = row.find("outcome");
+  const auto error = row.find("error");
+  return outcome != row.end() && *outcome == kErrorOutcome && error != row.end() && error->is_string();
+}
+
+std::string row_field_problem(const nlohmann::json& row) {
+  using T = nlohmann::json::value_t;
+  // What report, merge and compare take from a row, by type; a field absent
+  // here is left to the reader that needs it (which names it when missing).
+  static const std::vector<std::pair<const char*, std::vector<T>>> kTypes = {
+      {"config", {T::string}},
+      {"scenario", {T::string}},
+      {"planner", {T::string}},
+      {"planner_name", {T::string}},
+      {"plugin", {T::string}},
+      {"plugin_hash", {T::string}},
+      {"record", {T::string}},
+      {"outcome", {T::string}},
+      {"hash", {T::string}},
+      {"error", {T::string}},
+      {"rerun", {T::string}},
+      {"grid", {T::object}},
+      {"steps", {T::number_unsigned}},
+      {"contacts", {T::number_unsigned}},
+      {"contacts_missed_by_step_end", {T::number_unsigned}},
+      {"warnings", {T::number_unsigned}},
+      {"collided_while_moving", {T::boolean}},
+      {"any_collision", {T::boolean}},
+      {"discounted_return", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"undiscounted_return", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"path_length", {T::number_float, T::number_integer, T::number_unsigned}},
+      {"collision", {T::null, T::object}},
+      {"metrics", {T::object}},
+      {"planning_ns", {T::array}},
+  };
+  for (const auto& [name, types] : kTypes) {
+    const auto it = row.find(name);
+    if (it != row.end() && std::find(types.begin(), types.end(), it->type()) == types.end())
+      return detail::concat("field '", name, "' has the wrong type (", it->type_name(), ": ",
+                            it->dump().substr(0, 64), ")");
+  }
+  if (const auto it = row.find("seed"); it != row.end()) {
+    if (!it->is_number_unsigned() || it->get<std::uint64_t>() > static_cast<std::uint64_t>(limits::kMaxSeed))
+      return detail::concat("field 'seed' is not a whole number in [0, ", limits::kMaxSeed, "]: ",
+                            it->dump().substr(0, 64));
+  }
+  if (const auto it = row.find("planning_ns"); it != row.end())
+    for (const nlohmann::json& ns : *it)
+      if (!ns.is_number() || ns.get<double>() < 0.0)
+        return "field 'planning_ns' holds " + ns.dump().substr(0, 64) + " (want non-negative numbers)";
+  return "";
 }
 
 std::string unfinished_row_problem(const nlohmann::json& row) {
@@ -120,6 +199,38 @@ EpisodeMetrics row_metrics(const nlohmann::json& row, const std::string& where) 
     throw Error(detail::concat(where, ": ", e.what()));
   }
   return m;
+}
+
+std::string key_group(const std::string& key) {
+  const std::size_t slash = key.rfind('/');
+  return slash == std::string::npos ? key : key.substr(0, slash);
+}
+
+std::vector<GroupGap> group_gaps(const nlohmann::json& expected_groups,
+                                 const std::vector<nlohmann::json>& rows) {
+  std::map<std::string, GroupGap> groups;
+  if (expected_groups.is_object())
+    for (const auto& [group, cells] : expected_groups.items())
+      if (cells.is_number_unsigned()) {
+        GroupGap& g = groups[group];
+        g.group = group;
+        g.expected = g.missing = cells.get<int>();
+      }
+  for (const nlohmann::json& row : rows) {
+    const auto it = groups.find(key_group(row["key"].get<std::string>()));
+    GroupGap* g = it != groups.end() ? &it->second : nullptr;
+    if (g && g->missing > 0) --g->missing;
+    if (!is_error_row(row)) continue;
+    if (!g) {
+      g = &groups[key_group(row["key"].get<std::string>())];
+      g->group = key_group(row["key"].get<std::string>());
+    }
+    ++g->failed;
+  }
+  std::vector<GroupGap> out;
+  for (auto& [name, g] : groups)
+    if (g.missing > 0 || g.failed > 0) out.push_back(g);
+  return out;
 }
 
 std::string row_grid_key(const nlohmann::json& row) {
@@ -227,7 +338,13 @@ template <class Read>
 RowsFile collect_rows(const std::string& name, Read&& read) {
   RowsFile f;
   RowLines lines(name);
+  std::unordered_map<std::string, int> line_of;  // key -> line, for rows that appear twice
   read(lines, [&](nlohmann::json&& row, int line) {
+    const std::string problem = row_field_problem(row);
+    VOMCTS_CHECK(problem.empty(), name, ":", line, ": ", problem);
+    const auto [it, fresh] = line_of.emplace(row["key"].get<std::string>(), line);
+    VOMCTS_CHECK(fresh, name, ":", line, ": cell ", it->first, " appears twice (also line ", it->second,
+                 "): the file is damaged; remove one of the two lines");
     f.rows.push_back(std::move(row));
     f.lines.push_back(line);
   });
@@ -253,7 +370,8 @@ RowIndex read_row_index(const std::string& path) {
     RowStub stub;
     stub.key = row["key"].get<std::string>();
     if (const auto it = row.find("config"); it != row.end() && it->is_string()) stub.config = it->get<std::string>();
-    stub.unfinished = unfinished_row_problem(row);
+    stub.failed = is_error_row(row);
+    if (!stub.failed) stub.unfinished = unfinished_row_problem(row);
     stub.line = line;
     index.rows.push_back(std::move(stub));
   });
@@ -295,6 +413,43 @@ void RowAppender::write_all(const std::string& bytes) {
     VOMCTS_CHECK(n > 0, path_, ": write failed: ", std::strerror(errno));
     done += static_cast<std::size_t>(n);
   }
+}
+
+void RowAppender::drop_rows(const std::vector<std::string>& keys) {
+  if (keys.empty()) return;
+  const std::unordered_set<std::string> drop(keys.begin(), keys.end());
+  const std::string tmp = path_ + ".retry.tmp";
+  const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  VOMCTS_CHECK(fd >= 0, tmp, ": cannot create: ", std::strerror(errno));
+  const int old_fd = fd_;
+  RowIndex kept;
+  try {
+    VOMCTS_CHECK(::flock(fd, LOCK_EX | LOCK_NB) == 0, tmp, ": another vomcts process holds it");
+    fd_ = fd;  // write_all writes here
+    RowLines lines(path_);
+    read_row_file(path_, lines, [&](nlohmann::json&& row, int) {
+      if (drop.count(row["key"].get<std::string>())) return;
+      const std::string line = row.dump() + "\n";
+      write_all(line);
+      RowStub stub;
+      stub.key = row["key"].get<std::string>();
+      if (const auto it = row.find("config"); it != row.end() && it->is_string()) stub.config = it->get<std::string>();
+      stub.failed = is_error_row(row);
+      if (!stub.failed) stub.unfinished = unfinished_row_problem(row);
+      stub.line = static_cast<int>(kept.rows.size()) + 1;
+      kept.valid_bytes += line.size();
+      kept.rows.push_back(std::move(stub));
+    });
+    VOMCTS_CHECK(::fsync(fd) == 0, tmp, ": fsync failed: ", std::strerror(errno));
+    VOMCTS_CHECK(::rename(tmp.c_str(), path_.c_str()) == 0, path_, ": cannot replace: ", std::strerror(errno));
+  } catch (...) {
+    fd_ = old_fd;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  ::close(old_fd);  // the new file is locked and in place
+  existing_ = std::move(kept);
 }
 
 void RowAppender::append(const nlohmann::json& row) {

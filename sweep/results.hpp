@@ -35,6 +35,38 @@ EpisodeMetrics row_metrics(const nlohmann::json& row, const std::string& where);
 /// of the wrong type, e.g. "field 'outcome' missing".
 std::string unfinished_row_problem(const nlohmann::json& row);
 
+/// The outcome of a failed cell's row (error_row): not an episode outcome.
+inline constexpr const char* kErrorOutcome = "error";
+
+/// The row for a cell whose episode failed (its planner threw, its plugin
+/// was missing...): the cell's fields, outcome "error", the message and a
+/// command that reruns the cell alone. Report counts it as failed, resume
+/// skips it unless told to retry failed cells.
+nlohmann::json error_row(const Cell& cell, const std::string& message);
+
+/// Whether `row` is an error_row.
+bool is_error_row(const nlohmann::json& row);
+
+/// Empty when every field `report`, `merge` and `compare` read from a row
+/// has its type (strings, a seed in [0, kMaxSeed], numbers in planning_ns),
+/// else which field is wrong and how. Absent fields are not checked here.
+std::string row_field_problem(const nlohmann::json& row);
+
+/// The group of a cell key ("scenario/planner/grid/seed" -> "scenario/planner/grid").
+std::string key_group(const std::string& key);
+
+/// A group of cells whose rows are not all finished episodes.
+struct GroupGap {
+  std::string group;  ///< key_group of its cells
+  int expected = 0;   ///< cells of the spec (0 when sweep.json does not say)
+  int missing = 0;    ///< cells with no row
+  int failed = 0;     ///< cells with an error row
+};
+/// The groups with missing or failed cells: `expected_groups` is sweep.json's
+/// "groups" (group -> cells; null when absent: then only failures are found).
+std::vector<GroupGap> group_gaps(const nlohmann::json& expected_groups,
+                                 const std::vector<nlohmann::json>& rows);
+
 /// A row's grid point as "k=v,k=v" (keys in order; "" for none).
 std::string row_grid_key(const nlohmann::json& row);
 
@@ -48,7 +80,9 @@ struct RowsFile {
 
 /// Parses episodes.jsonl text. A last line without its newline, or that is
 /// not a JSON object with a "key", is a torn tail (flagged, left out); a bad
-/// line anywhere else throws vomcts::Error naming `name:line`.
+/// line anywhere else, a row whose fields have the wrong type
+/// (row_field_problem) or a key that appears twice throws vomcts::Error
+/// naming `name:line`.
 RowsFile parse_rows(const std::string& text, const std::string& name);
 /// Reads `path` line by line (the text is never held whole), with the same
 /// rules as parse_rows; a missing file has no rows.
@@ -60,6 +94,7 @@ struct RowStub {
   std::string key;
   std::string config;      ///< "" when the row has none
   std::string unfinished;  ///< unfinished_row_problem(row): "" for a finished episode's row
+  bool failed = false;     ///< an error_row (then `unfinished` is "")
   int line = 0;            ///< 1-based
 };
 
@@ -83,6 +118,11 @@ class RowAppender {
 
   /// The rows found on opening, as stubs (torn tail already removed).
   const RowIndex& existing() const { return existing_; }
+  /// Rewrites the file without the rows whose key is in `keys` (resume
+  /// retrying failed cells): into a new file beside it, locked before it
+  /// replaces the old one, so no other sweep can slip in. existing() then
+  /// lists the rows kept.
+  void drop_rows(const std::vector<std::string>& keys);
   /// Appends one line (one write(2)); throws vomcts::Error on an I/O error.
   void append(const nlohmann::json& row);
   /// Test hook standing in for kill -9 mid-write: writes the first half of

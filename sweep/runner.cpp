@@ -110,6 +110,9 @@ std::string sweep_info_json(const Sweep& sweep) {
                        {"no_band", f.no_band},
                        {"metrics", metrics}});
   }
+  // Cells per group, so `report` can say how many are missing or failed.
+  std::map<std::string, int> groups;
+  for (const Cell& c : sweep.cells) ++groups[key_group(c.key)];
   const nlohmann::json info = {
       {"name", sweep.name},
       {"description", sweep.description},
@@ -117,6 +120,7 @@ std::string sweep_info_json(const Sweep& sweep) {
       {"scenarios", sweep.scenario_names},
       {"planners", planners},
       {"cells", sweep.cells.size()},
+      {"groups", groups},
       {"report",
        {{"x", sweep.report.x},
         {"x_label", sweep.report.x_label},
@@ -146,6 +150,11 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
   std::unordered_map<std::string_view, const Cell*> all_keys;
   all_keys.reserve(sweep.cells.size());
   for (const Cell& c : sweep.cells) all_keys[c.key] = &c;
+  // Error rows of this spec's cells: kept (done) unless retried.
+  std::vector<std::string> retry;
+  for (const RowStub& row : out.existing().rows)
+    if (row.failed && options.retry_failed && all_keys.count(row.key)) retry.push_back(row.key);
+  out.drop_rows(retry);
   std::unordered_set<std::string_view> done;  // views of the stubs' keys, alive with `out`
   const RowIndex& existing = out.existing();
   for (const RowStub& row : existing.rows) {
@@ -163,6 +172,7 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
                  "): remove that line to rerun the cell");
     VOMCTS_CHECK(done.insert(row.key).second, options.out_dir, "/", kEpisodesFile, ":", row.line, ": cell ",
                  row.key, " appears twice");
+    if (row.failed) ++stats.failed_before;
   }
 
   write_file_atomically((fs::path(options.out_dir) / kSweepInfoFile).string(),
@@ -184,8 +194,25 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
   std::atomic<std::size_t> next{0};
   std::atomic<long> written{0};
   std::atomic<bool> failed{false};
+  std::atomic<int> failed_cells{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  // A failed cell: an error row and on (or, with fail_fast, the sweep's error).
+  // true: the worker stops.
+  auto record_failure = [&](const Cell& cell, const std::string& what) {
+    const std::string& message = what;
+    if (!options.fail_fast) {
+      out.append(error_row(cell, message));
+      ++failed_cells;
+      progress.tick();
+      return false;
+    }
+    const std::lock_guard<std::mutex> lock(failure_mutex);
+    if (!failed.exchange(true))
+      failure = std::make_exception_ptr(Error(detail::concat(
+          "cell ", cell.key, " (seed ", cell.seed, "): ", message, "; rerun it alone: ", rerun_command(cell))));
+    return true;
+  };
 
   auto worker = [&] {
     while (!failed.load()) {
@@ -214,11 +241,9 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
         out.append(row);
         progress.tick();
       } catch (const std::exception& e) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failed.exchange(true))
-          failure = std::make_exception_ptr(Error(detail::concat(
-              "cell ", cell.key, ": ", e.what(), "\n  rerun it alone: ", rerun_command(cell))));
-        return;
+        if (record_failure(cell, e.what())) return;
+      } catch (...) {
+        if (record_failure(cell, "an exception that is not a std::exception")) return;
       }
     }
   };
@@ -229,6 +254,7 @@ SweepStats run_sweep(const Sweep& sweep, const SweepOptions& options) {
   progress.finish();
   if (failure) std::rethrow_exception(failure);
   stats.ran = static_cast<int>(pending.size());
+  stats.failed = failed_cells.load();
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

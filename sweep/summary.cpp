@@ -124,6 +124,7 @@ std::vector<GroupSummary> summarize_rows(const std::vector<json>& rows, const Sw
   std::map<std::tuple<std::string, std::string, std::string>, Acc> groups;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const json& r = rows[i];
+    if (is_error_row(r)) continue;  // a failed cell: counted by group_gaps, not an episode
     const std::string where = detail::concat("row ", i + 1, " (", r.value("key", "?"), ")");
     const std::string scenario = field<std::string>(r, "scenario", where);
     const std::string planner = field<std::string>(r, "planner", where);

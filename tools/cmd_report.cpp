@@ -1,4 +1,5 @@
 // `vomcts report DIR`: summary.csv and the paper-style figures of a sweep.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,6 +81,7 @@ void print_table(const std::vector<GroupSummary>& groups, const SweepInfo& info)
 void print_metric_settings(const std::vector<nlohmann::json>& rows) {
   std::map<std::string, int> seen;
   for (const nlohmann::json& row : rows) {
+    if (is_error_row(row)) continue;  // no episode ran
     std::string text = "not recorded (rows written before thresholds were kept)";
     if (row.contains("metric_settings") && row["metric_settings"].is_object()) {
       text.clear();
@@ -92,6 +94,25 @@ void print_metric_settings(const std::vector<nlohmann::json>& rows) {
     ++seen[text];
   }
   for (const auto& [text, n] : seen) std::printf("metric thresholds: %s (%d episodes)\n", text.c_str(), n);
+}
+}  // namespace
+
+namespace {
+/// Groups with cells missing (no row yet) or failed (an error row).
+void print_group_gaps(const std::string& dir, const std::vector<nlohmann::json>& rows) {
+  const std::string info_path = (std::filesystem::path(dir) / kSweepInfoFile).string();
+  nlohmann::json expected;
+  if (std::filesystem::exists(info_path)) {
+    const nlohmann::json info = nlohmann::json::parse(read_text_file(info_path), nullptr, false);
+    if (info.is_object()) expected = info.value("groups", nlohmann::json());
+  }
+  for (const GroupGap& g : group_gaps(expected, rows)) {
+    std::cout << "incomplete: " << g.group << ": ";
+    if (g.expected > 0) std::cout << g.missing << " of " << g.expected << " cells missing, ";
+    std::cout << g.failed << " failed";
+    if (g.failed > 0) std::cout << " (error rows: their \"error\" and \"rerun\" fields)";
+    std::cout << "\n";
+  }
 }
 }  // namespace
 
@@ -145,7 +166,10 @@ void add_report_command(CLI::App& app, Action& chosen) {
       if (chosen_metrics.empty()) print_table(groups, info);
       else print_metric_table(groups, info, chosen_metrics);
       print_metric_settings(rows);
-      std::cout << "\n" << rows.size() << " episodes in " << groups.size() << " groups -> " << csv << "\n";
+      const auto failed =
+          std::count_if(rows.begin(), rows.end(), [](const nlohmann::json& r) { return is_error_row(r); });
+      std::cout << "\n" << rows.size() - static_cast<std::size_t>(failed) << " episodes in " << groups.size() << " groups -> " << csv << "\n";
+      print_group_gaps(dir, rows);
       if (!no_figures) std::cout << pngs.size() << " figures -> " << fig_dir << "\n";
       return 0;
     };

@@ -26,6 +26,8 @@ struct SweepArgs {
   bool dry_run = false;
   bool no_progress = false;
   long test_abort_after = -1;
+  bool fail_fast = false;
+  bool retry_failed = false;
   std::vector<std::string> plugins;
 };
 
@@ -57,6 +59,10 @@ void add_sweep_command(CLI::App& app, Action& chosen) {
   add_plugin_option(*cmd, args.plugins);
   cmd->add_flag("--dry-run", args.dry_run, "list the cells and how many are done; run nothing");
   cmd->add_flag("--no-progress", args.no_progress, "no progress bar (it is off anyway when stderr is not a terminal)");
+  cmd->add_flag("--fail-fast", args.fail_fast,
+                "stop at the first cell that fails (default: record it as an error row and go on)");
+  cmd->add_flag("--retry-failed", args.retry_failed,
+                "rerun the cells whose rows are error rows (default: resume keeps them)");
   cmd->add_option("--test-abort-after", args.test_abort_after,
                   "test hook: after K new rows, write half a line and exit 137 (stands in for kill -9)")
       ->group("");
@@ -81,6 +87,8 @@ void add_sweep_command(CLI::App& app, Action& chosen) {
       o.shard_count = count;
       o.progress = !args.no_progress;
       o.test_abort_after = args.test_abort_after;
+      o.fail_fast = args.fail_fast;
+      o.retry_failed = args.retry_failed;
       const SweepStats s = run_sweep(sweep, o);
       const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
       if (s.torn_tail_redone)
@@ -94,6 +102,15 @@ void add_sweep_command(CLI::App& app, Action& chosen) {
                   s.already_done, s.ran, s.seconds, s.seconds > 0 ? s.ran / s.seconds : 0.0, jobs,
                   jobs == 1 ? "thread" : "threads",
                   args.out.c_str(), kEpisodesFile);
+      if (s.failed_before > 0)
+        std::cerr << "vomcts: note: " << s.failed_before << " cells failed in an earlier run; their error rows "
+                  << "stay (rerun them with --retry-failed)\n";
+      if (s.failed > 0) {
+        std::cerr << "vomcts: error: " << s.failed << " of " << s.ran << " cells failed: each has an error row in "
+                  << args.out << "/" << kEpisodesFile << " (its \"error\" and a \"rerun\" command); "
+                  << "rerun them with --retry-failed\n";
+        return 1;
+      }
       return 0;
     };
   });
