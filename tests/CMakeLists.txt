@@ -28,7 +28,8 @@ vomcts_test_binary(tools sim planners)
 vomcts_test_binary(sweep sweep)
 
 # Plugins that must be refused, one per mistake (tests/plugin/plugins/).
-set(VOMCTS_BAD_PLUGINS old_abi no_entry clash factory_throws register_throws partly_bad)
+set(VOMCTS_BAD_PLUGINS old_abi no_entry clash factory_throws register_throws partly_bad
+    plan_throws bad_param_name doc_control)
 set(VOMCTS_BAD_PLUGIN_DEFS "")
 foreach(kind ${VOMCTS_BAD_PLUGINS})
   add_library(bad_plugin_${kind} MODULE plugin/plugins/bad_plugins.cpp)
@@ -69,8 +70,10 @@ set_tests_properties(regression PROPERTIES LABELS regression TIMEOUT 600)
 
 # The hostile-input suite (tests/hostile/run.sh, docs/hardening.md): every
 # case file through every command that reads it, under a memory and a time limit.
-add_test(NAME hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run.sh $<TARGET_FILE:vomcts>)
-set_tests_properties(hostile PROPERTIES LABELS hostile TIMEOUT 300)
+# The second argument: the folder of the test plugins (tests/plugin/plugins), for the plugin cases.
+add_test(NAME hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run.sh $<TARGET_FILE:vomcts>
+         $<TARGET_FILE_DIR:bad_plugin_plan_throws> $<TARGET_FILE:example_planner>)
+set_tests_properties(hostile PROPERTIES LABELS hostile TIMEOUT 900)
 if(VOMCTS_SANITIZE)
   set_tests_properties(hostile PROPERTIES ENVIRONMENT VOMCTS_HOSTILE_NO_VLIMIT=1)
 endif()
