@@ -103,7 +103,7 @@ TEST(Rows, TheIndexKeepsKeyConfigAndTheFinishedVerdict) {
       R"({"key":"s/p/-/1","config":"00ff","seed":1,"outcome":"success","steps":3,"discounted_return":1.5,)"
       R"("undiscounted_return":2,"collision":null,"path_length":0.9,"planning_ns":[5,6,7],"hash":"ab",)"
       R"("metrics":{"spl":0.5},"grid":{}})";
-  const std::string unfinished = R"({"key":"s/p/-/2","seed":2,"planning_ns":"x"})";
+  const std::string unfinished = R"({"key":"s/p/-/2","seed":2,"planning_ns":[1]})";
   const std::string text = finished + "\n" + unfinished + "\n" + kA.substr(0, 5);
   const RowsFile whole = read_rows(rows_file(text));
   const RowIndex index = read_row_index(rows_file(text));
@@ -120,6 +120,20 @@ TEST(Rows, TheIndexKeepsKeyConfigAndTheFinishedVerdict) {
   EXPECT_TRUE(index.torn_tail);
   EXPECT_EQ(index.valid_bytes, whole.valid_bytes);
   EXPECT_TRUE(read_row_index(rows_file("") + ".missing").rows.empty());
+}
+
+TEST(Rows, WholeRowsRefuseAFieldOfTheWrongTypeNamingFileAndLine) {
+  // What report, merge and compare read (read_rows) is type-checked; resume's
+  // index (read_row_index) only marks such a row unfinished.
+  const std::string path = rows_file(kA + "\n" + R"({"key":"s/p/-/2","seed":2,"planning_ns":"x"})" + "\n");
+  try {
+    read_rows(path);
+    ADD_FAILURE() << "read_rows accepted planning_ns \"x\"";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: field 'planning_ns' has the wrong type"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_row_index(path).rows.size(), 2u);
 }
 
 TEST(Rows, ComparableRowsDropTimingsAndSortByKey) {
