@@ -1,5 +1,6 @@
 // `vomcts report DIR [--html]`: summary.csv and the paper-style figures of a
 // sweep, and with --html a dashboard page of it (docs/viewer.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,6 +83,7 @@ void print_table(const std::vector<GroupSummary>& groups, const SweepInfo& info)
 void print_metric_settings(const std::vector<nlohmann::json>& rows) {
   std::map<std::string, int> seen;
   for (const nlohmann::json& row : rows) {
+    if (is_error_row(row)) continue;  // no episode ran
     std::string text = "not recorded (rows written before thresholds were kept)";
     if (row.contains("metric_settings") && row["metric_settings"].is_object()) {
       text.clear();
@@ -135,6 +137,25 @@ nlohmann::json dashboard_data(const std::string& dir, const std::vector<nlohmann
   return {{"kind", "dashboard"},   {"generator", version_text()}, {"dir", dir},
           {"spec", info.value("spec", std::string())}, {"sweep", info}, {"summary_csv", csv_text},
           {"figures", figures},    {"columns", columns},          {"rows", table}};
+}
+}  // namespace
+
+namespace {
+/// Groups with cells missing (no row yet) or failed (an error row).
+void print_group_gaps(const std::string& dir, const std::vector<nlohmann::json>& rows) {
+  const std::string info_path = (std::filesystem::path(dir) / kSweepInfoFile).string();
+  nlohmann::json expected;
+  if (std::filesystem::exists(info_path)) {
+    const nlohmann::json info = nlohmann::json::parse(read_text_file(info_path), nullptr, false);
+    if (info.is_object()) expected = info.value("groups", nlohmann::json());
+  }
+  for (const GroupGap& g : group_gaps(expected, rows)) {
+    std::cout << "incomplete: " << g.group << ": ";
+    if (g.expected > 0) std::cout << g.missing << " of " << g.expected << " cells missing, ";
+    std::cout << g.failed << " failed";
+    if (g.failed > 0) std::cout << " (error rows: their \"error\" and \"rerun\" fields)";
+    std::cout << "\n";
+  }
 }
 }  // namespace
 
@@ -197,7 +218,10 @@ void add_report_command(CLI::App& app, Action& chosen) {
       if (chosen_metrics.empty()) print_table(groups, info);
       else print_metric_table(groups, info, chosen_metrics);
       print_metric_settings(rows);
-      std::cout << "\n" << rows.size() << " episodes in " << groups.size() << " groups -> " << csv << "\n";
+      const auto failed =
+          std::count_if(rows.begin(), rows.end(), [](const nlohmann::json& r) { return is_error_row(r); });
+      std::cout << "\n" << rows.size() - static_cast<std::size_t>(failed) << " episodes in " << groups.size() << " groups -> " << csv << "\n";
+      print_group_gaps(dir, rows);
       if (!no_figures) std::cout << pngs.size() << " figures -> " << fig_dir << "\n";
       if (html) std::cout << "dashboard -> " << page << " (" << page_text.size() << " bytes)\n";
       return 0;
