@@ -466,7 +466,7 @@ void register_python_planner(const std::string& name, const std::string& doc) {
 }
 
 py::dict run_sweep_py(const std::string& spec, const std::string& out, int jobs, int shard_index,
-                      int shard_count, bool progress) {
+                      int shard_count, bool progress, bool fail_fast, bool retry_failed) {
   SweepStats stats;
   {
     py::gil_scoped_release release;
@@ -477,12 +477,16 @@ py::dict run_sweep_py(const std::string& spec, const std::string& out, int jobs,
     options.shard_index = shard_index;
     options.shard_count = shard_count;
     options.progress = progress;
+    options.fail_fast = fail_fast;
+    options.retry_failed = retry_failed;
     stats = run_sweep(sweep, options);
   }
   py::dict d;
   d["cells"] = stats.cells;
   d["already_done"] = stats.already_done;
   d["ran"] = stats.ran;
+  d["failed"] = stats.failed;
+  d["failed_before"] = stats.failed_before;
   d["stale_rows"] = stats.stale_rows;
   d["seconds"] = stats.seconds;
   return d;
@@ -665,7 +669,8 @@ PYBIND11_MODULE(_core, m) {
         py::arg("obstacle_capacity"));
   m.def("register_python_planner", &register_python_planner, py::arg("name"), py::arg("doc"));
   m.def("run_sweep", &run_sweep_py, py::arg("spec"), py::arg("out"), py::arg("jobs"),
-        py::arg("shard_index") = 1, py::arg("shard_count") = 1, py::arg("progress") = false);
+        py::arg("shard_index") = 1, py::arg("shard_count") = 1, py::arg("progress") = false,
+        py::arg("fail_fast") = false, py::arg("retry_failed") = false);
   // For bench/python_bench.py: the same episodes as an Env loop of constant
   // commands, stepped from C++ only, so the difference is the binding's cost.
   m.def("bench_world_steps", [](const py::object& scenario_in, const std::vector<std::uint64_t>& seeds,

@@ -20,7 +20,7 @@ Problem = _core.Problem
 __all__ = [
     "Env", "VectorEnv", "Scenario", "ScenarioError", "Error", "Observation", "Problem", "Planner",
     "make_planner", "planners", "write_gif", "run_episode", "sweep", "register_gymnasium", "Box", "Dict",
-    "find_scenario", "MAX_SEED",
+    "find_scenario", "MAX_SEED", "SweepError",
 ]
 
 
@@ -128,7 +128,7 @@ def run_episode(scenario, planner=None, *, seed=None, params=None, record=None, 
         overlays, int(obstacle_capacity or 0))
 
 
-from ._sweep import sweep  # noqa: E402  (needs _core loaded)
+from ._sweep import SweepError, sweep  # noqa: E402  (needs _core loaded)
 
 
 from ._env import MAX_SEED, Box, Dict, Env  # noqa: E402
