@@ -130,7 +130,8 @@ std::string declaration_problem(const PlannerInfo& info) {
 
 /// A plugin's planner: every call into the plugin's code is guarded, so
 /// what it throws (a std::exception or anything else, `throw 42`) becomes a
-/// vomcts::Error naming the planner, its plugin and the step, never an abort.
+/// vomcts::Error naming the planner, its plugin, the step and the episode
+/// seed, never an abort.
 class GuardedPlanner final : public Planner {
  public:
   GuardedPlanner(std::unique_ptr<Planner> inner, std::string planner, std::string file)
@@ -141,7 +142,7 @@ class GuardedPlanner final : public Planner {
   }
   PlanResult plan(const Snapshot& snapshot, Rng& rng) override {
     PlanResult result;
-    guard(detail::concat("plan() at step ", snapshot.step), [&] { result = inner_->plan(snapshot, rng); });
+    guard(detail::concat("plan() at step ", snapshot.step, " of seed ", snapshot.episode_seed), [&] { result = inner_->plan(snapshot, rng); });
     return result;
   }
   bool supports(Kinematics model) const override {

@@ -273,13 +273,13 @@ if [ -n "$PLUGINS" ]; then
   FLAKY="$PLUGINS/libbad_plugin_plan_throws.so"
   FLAKY_FILE=$(realpath "$FLAKY")
   expect_error "plugin: plan() throws 42" \
-    "planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 threw something that is not a std::exception" "" \
+    "planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 of seed 1 threw something that is not a std::exception" "" \
     run s.yaml --plugin "$FLAKY" --planner flaky --set what=int --max-steps 3
-  expect_error "plugin: plan() throws" "planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 threw: boom from plan" "" \
+  expect_error "plugin: plan() throws" "planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 of seed 1 threw: boom from plan" "" \
     run s.yaml --plugin "$FLAKY" --planner flaky --max-steps 3
   sed 's/planners: \[stop\]/planners: [{name: flaky, params: {what: int}}]/' "$ROWS_SPEC" >"$TMP/flaky_int.yaml"
   expect_error "plugin: sweep --fail-fast, plan() throws 42" \
-    "(seed 0): planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 threw something that is not a std::exception; rerun it alone: vomcts run" "" \
+    "(seed 0): planner 'flaky' (plugin $FLAKY_FILE): plan() at step 0 of seed 0 threw something that is not a std::exception; rerun it alone: vomcts run" "" \
     sweep "$TMP/flaky_int.yaml" --plugin "$FLAKY" --out "$TMP/ff" --no-progress --fail-fast --jobs 1
   # A truncated copy passes the ELF magic check; loading it must not SIGBUS.
   for pct in 30 45 60; do
@@ -315,7 +315,7 @@ if [ -n "$PLUGINS" ]; then
   total=$(wc -l <"$F20/episodes.jsonl")
   [ $rc -eq 1 ] || fail "sweep survives: exit $rc (want 1): $(head -c 300 "$TMP/stderr")"
   { [ "$total" -eq 20 ] && [ "$errors" -eq 1 ]; } || fail "sweep survives: $total rows, $errors error rows (want 20, 1)"
-  grep -q '"error":"planner '"'"'flaky'"'"' (plugin [^"]*): plan() at step 0 threw: boom from plan"' "$F20/episodes.jsonl" ||
+  grep -q '"error":"planner '"'"'flaky'"'"' (plugin [^"]*): plan() at step 0 of seed [0-9]* threw: boom from plan"' "$F20/episodes.jsonl" ||
     fail "sweep survives: the error row lacks the plugin's message"
   grep -q "1 of 20 cells failed" "$TMP/stderr" || fail "sweep survives: stderr does not say 1 of 20 failed: $(cat "$TMP/stderr")"
   rerun=$(grep '"outcome":"error"' "$F20/episodes.jsonl" | sed 's/.*"rerun":"\([^"]*\)".*/\1/')
