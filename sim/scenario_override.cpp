@@ -75,7 +75,14 @@ Scenario load_overridden_scenario(const std::string& path, const std::vector<std
     VOMCTS_CHECK(over.IsMap(), name, ": expected a YAML map of scenario keys, e.g. '{episode: {max_steps: 50}}'");
     merge_scenario_override(doc, over, ".");
   }
-  Scenario s = with_yaml_errors(path, [&] { return parse_scenario_node(doc, path, dir.empty() ? "." : dir); });
+  Scenario s;
+  try {
+    s = with_yaml_errors(path, [&] { return parse_scenario_node(doc, path, dir.empty() ? "." : dir); });
+  } catch (const Error& e) {
+    // A line:col may be an override's, not the file's: say both are merged.
+    throw Error(detail::concat(path, " with ", origin, " merged (", overrides.size(),
+                               " override(s); a line:col may be in one of them): ", e.what()));
+  }
   s.path = path;
   check_planner_blocks(s, {});
   return s;

@@ -4,6 +4,7 @@
 // throughout: seed 0 is where a lost seed cannot show.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -132,6 +133,26 @@ TEST(OneEpisode, RerunCommandOfAnOverriddenAndAPlaybackCellReproducesIt) {
   expect_rerun_commands_reproduce(dir, spec, cells);
   const Sweep sw = load_sweep(dir / "spec.yaml");
   EXPECT_NE(rerun_command(sw.cells[0]).find("--override"), std::string::npos) << rerun_command(sw.cells[0]);
+}
+
+// --override is a new reader: bad overrides are one located error, exit 1, no output.
+TEST(OneEpisode, BadOverridesAreOneLineErrorsAndWriteNothing) {
+  ScratchDir dir("one_override_bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"'[1, 2]'", "--override[0]: expected a YAML map"},
+      {"''", "--override[0]: expected a YAML map"},
+      {"'{a: 1, a: 2}'", "--override[0]:1:8: a: duplicate key"},
+      {"'{episode: {max_steps: -5}}'", "with --override merged"},
+      {"'{episode: {max_steps: [}'", "--override[0]"},
+  };
+  for (const auto& [text, needle] : cases) {
+    const auto [out, rc] = test::shell(std::string(VOMCTS_BINARY) + " run " + test::paper_scenario() +
+                                       " --planner stop --max-steps 2 --out " + dir / "r.json" + " --override " + text);
+    EXPECT_EQ(rc, 1) << text << "\n" << out;
+    EXPECT_NE(out.find(needle), std::string::npos) << text << "\n" << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(fs::exists(dir / "r.json")) << text;
+  }
 }
 
 #ifdef VOMCTS_EXAMPLE_PLUGIN
